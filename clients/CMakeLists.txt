@@ -1,0 +1,1 @@
+# lanegeo CLI

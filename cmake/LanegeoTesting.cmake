@@ -1,0 +1,28 @@
+# lanegeo_add_gtest(NAME <name> SOURCES <files...> LIBS <targets...> LABELS <labels...>
+#                   [TIMEOUT <seconds>])
+# Builds a GoogleTest executable into build/bin/, registers it with CTest under <name>
+# and tags it with CTest labels (unit, integration, slow) so `ctest -L unit` selects a kind.
+# The environment of every test carries LANEGEO_DATA_DIR (unless already set by the caller)
+# and LANEGEO_SOURCE_DIR.
+function(lanegeo_add_gtest)
+  cmake_parse_arguments(T "" "NAME;TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  if(NOT T_NAME OR NOT T_SOURCES OR NOT T_LABELS)
+    message(FATAL_ERROR "lanegeo_add_gtest: NAME, SOURCES and LABELS are required")
+  endif()
+  find_package(GTest REQUIRED)
+  add_executable(${T_NAME} ${T_SOURCES})
+  target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+  lanegeo_target_warnings(${T_NAME})
+  add_test(NAME ${T_NAME} COMMAND ${T_NAME})
+  if(NOT T_TIMEOUT)
+    set(T_TIMEOUT 300)
+  endif()
+  set(data_dir "${LANEGEO_DATA_DIR}")
+  if(DEFINED ENV{LANEGEO_DATA_DIR})
+    set(data_dir "$ENV{LANEGEO_DATA_DIR}")
+  endif()
+  set_tests_properties(${T_NAME} PROPERTIES
+    LABELS "${T_LABELS}"
+    TIMEOUT ${T_TIMEOUT}
+    ENVIRONMENT "LANEGEO_DATA_DIR=${data_dir};LANEGEO_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+endfunction()

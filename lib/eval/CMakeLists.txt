@@ -1,0 +1,1 @@
+# lanegeo_eval (to be filled)

@@ -1,0 +1,1 @@
+# lanegeo_io (to be filled)

@@ -1,0 +1,1 @@
+# lanegeo_sim (to be filled)

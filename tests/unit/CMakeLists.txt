@@ -1,0 +1,6 @@
+# One folder per library, one test file per component.
+foreach(component core io sim eval)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/CMakeLists.txt)
+    add_subdirectory(${component})
+  endif()
+endforeach()

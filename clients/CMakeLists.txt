@@ -1,1 +1,8 @@
-# lanegeo CLI
+# The `lanegeo` command line. Offline commands (sim, run, eval) need no DDS; the DDS
+# commands (selftest, replay, load-map, echo, bench dds) are compiled in when
+# LANEGEO_WITH_DDS is on.
+add_executable(lanegeo
+  src/main.cpp
+)
+target_link_libraries(lanegeo PRIVATE CLI11::CLI11)
+lanegeo_target_warnings(lanegeo)

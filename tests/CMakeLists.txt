@@ -1,4 +1,5 @@
 add_subdirectory(unit)
-if(LANEGEO_WITH_DDS)
-  add_subdirectory(integration)
+add_subdirectory(integration)
+if(LANEGEO_BUILD_BENCHMARKS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
 endif()

@@ -1,0 +1,26 @@
+# ROS 2-compatible message and service types (field layouts as ROS 2 Humble), generated at
+# build time by fastddsgen into the library lanegeo_msgs_idl. The same lanegeo_msgs types as a
+# ROS 2 package: ros2/lanegeo_msgs/ (not built here; for ROS 2 users).
+set(LANEGEO_IDL_FILES
+  builtin_interfaces/msg/Time.idl
+  std_msgs/msg/Header.idl
+  geometry_msgs/msg/Point.idl
+  geometry_msgs/msg/Quaternion.idl
+  geometry_msgs/msg/Vector3.idl
+  geometry_msgs/msg/Pose.idl
+  geometry_msgs/msg/PoseWithCovariance.idl
+  geometry_msgs/msg/PoseWithCovarianceStamped.idl
+  geometry_msgs/msg/Twist.idl
+  geometry_msgs/msg/TwistWithCovariance.idl
+  nav_msgs/msg/Odometry.idl
+  diagnostic_msgs/msg/KeyValue.idl
+  diagnostic_msgs/msg/DiagnosticStatus.idl
+  diagnostic_msgs/msg/DiagnosticArray.idl
+  lanegeo_msgs/msg/LaneMarking.idl
+  lanegeo_msgs/msg/LaneMarkingArray.idl
+  lanegeo_msgs/msg/LocalizationStatus.idl
+  lanegeo_msgs/srv/LoadMap.idl
+)
+lanegeo_idl_library(lanegeo_msgs_idl
+  IDL_ROOT ${CMAKE_CURRENT_SOURCE_DIR}
+  IDL_FILES ${LANEGEO_IDL_FILES})

@@ -1,0 +1,8 @@
+# Integration tests: real DDS on the loopback profile (dds/), the offline pipeline over
+# simulated and real maps (offline/).
+if(LANEGEO_WITH_DDS)
+  add_subdirectory(dds)
+endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/offline/CMakeLists.txt)
+  add_subdirectory(offline)
+endif()

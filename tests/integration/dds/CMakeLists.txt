@@ -1,0 +1,5 @@
+# Real DDS between participants on the loopback profile.
+lanegeo_add_gtest(NAME test_dds_roundtrip SOURCES test_dds_roundtrip.cpp
+                  LIBS lanegeo_dds LABELS integration TIMEOUT 120)
+lanegeo_add_gtest(NAME test_loopback_profile SOURCES test_loopback_profile.cpp
+                  LIBS lanegeo_dds LABELS integration TIMEOUT 120)

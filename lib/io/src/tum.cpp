@@ -1,0 +1,101 @@
+#include "lanegeo/io/tum.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "lanegeo/io/io_error.hpp"
+#include "parse_number.hpp"
+
+namespace lanegeo::io {
+
+double yawFromQuaternion(double qx, double qy, double qz, double qw) {
+  // Yaw of the ZYX Euler decomposition: atan2(2 (w z + x y), 1 - 2 (y^2 + z^2)), written
+  // with the squared norm so a non-unit quaternion gives the same angle.
+  const double n2 = qx * qx + qy * qy + qz * qz + qw * qw;
+  return std::atan2(2.0 * (qw * qz + qx * qy), n2 - 2.0 * (qy * qy + qz * qz));
+}
+
+std::vector<core::StampedPose> readTum(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw IoError(path, "", "cannot open the file");
+  std::vector<core::StampedPose> poses;
+  std::string line;
+  std::size_t line_number = 0;
+  static const char* const kFields[8] = {"timestamp", "x", "y", "z", "qx", "qy", "qz", "qw"};
+  while (std::getline(in, line)) {
+    ++line_number;
+    const std::size_t hash = line.find('#');
+    if (hash != std::string::npos) line.resize(hash);
+    std::istringstream fields(line);
+    std::string field;
+    double values[8];
+    std::size_t count = 0;
+    while (fields >> field) {
+      if (count == 8) throw IoError(path, line_number, "", "more than 8 fields");
+      const auto value = detail::parseFiniteDouble(field);
+      if (!value) {
+        throw IoError(path, line_number, kFields[count], "bad or non-finite number '" + field + "'");
+      }
+      values[count++] = *value;
+    }
+    if (count == 0) continue;  // blank or comment line
+    if (count != 8) {
+      throw IoError(path, line_number, "",
+                    "expected 8 fields 'timestamp x y z qx qy qz qw', got " + std::to_string(count));
+    }
+    const double n2 = values[4] * values[4] + values[5] * values[5] + values[6] * values[6] +
+                      values[7] * values[7];
+    if (!(n2 > 1e-12)) throw IoError(path, line_number, "quaternion", "zero norm");
+    if (!poses.empty() && !(values[0] > poses.back().stamp)) {
+      throw IoError(path, line_number, "timestamp",
+                    "not after the previous line's (stamps must increase)");
+    }
+    core::StampedPose pose;
+    pose.stamp = values[0];
+    pose.pose = {values[1], values[2], yawFromQuaternion(values[4], values[5], values[6], values[7])};
+    poses.push_back(pose);
+  }
+  if (in.bad()) throw IoError(path, "", "read error");
+  return poses;
+}
+
+TumWriter::TumWriter(const std::string& path) : path_(path), out_(path) {
+  if (!out_) throw IoError(path, "", "cannot open the file for writing");
+  out_ << "# timestamp x y z qx qy qz qw\n";
+}
+
+void TumWriter::write(const core::StampedPose& pose) {
+  if (!std::isfinite(pose.stamp) || !pose.pose.isFinite()) {
+    throw IoError(path_, "pose", "non-finite value");
+  }
+  if (last_stamp_ && !(pose.stamp > *last_stamp_)) {
+    throw IoError(path_, "pose", "stamp " + std::to_string(pose.stamp) +
+                                     " not after the previous one (stamps must increase)");
+  }
+  last_stamp_ = pose.stamp;
+  char buffer[160];
+  const double half = 0.5 * pose.pose.yaw;
+  std::snprintf(buffer, sizeof buffer, "%.9f %.6f %.6f 0 0 0 %.9f %.9f\n", pose.stamp,
+                pose.pose.x, pose.pose.y, std::sin(half), std::cos(half));
+  out_ << buffer;
+  if (!out_) throw IoError(path_, "", "write error");
+}
+
+void TumWriter::close() {
+  if (!out_.is_open()) return;
+  out_.close();
+  if (out_.fail()) throw IoError(path_, "", "write error");
+}
+
+TumWriter::~TumWriter() {
+  if (out_.is_open()) out_.close();  // errors are reported by close(), never by a destructor
+}
+
+void writeTum(const std::string& path, const std::vector<core::StampedPose>& poses) {
+  TumWriter writer(path);
+  for (const core::StampedPose& pose : poses) writer.write(pose);
+  writer.close();
+}
+
+}  // namespace lanegeo::io

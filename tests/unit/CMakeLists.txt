@@ -1,5 +1,5 @@
 # One folder per library, one test file per component.
-foreach(component core io sim eval)
+foreach(component idl core io sim eval dds)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/CMakeLists.txt)
     add_subdirectory(${component})
   endif()

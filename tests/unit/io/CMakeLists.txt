@@ -1,0 +1,6 @@
+lanegeo_add_gtest(NAME io_unit_tests
+  SOURCES
+    test_osm_map_loader.cpp
+  LIBS lanegeo_io
+  LABELS unit)
+target_include_directories(io_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

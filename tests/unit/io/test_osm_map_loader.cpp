@@ -338,7 +338,7 @@ INSTANTIATE_TEST_SUITE_P(
                      true, "malformed or truncated file"},
         OsmErrorCase{"TruncatedAfterElement",
                      "<?xml version='1.0'?>\n<osm version='0.6'>\n" + node("1", 0, 0), true,
-                     ":4: XML: "},
+                     ":3: XML: Start-end tags mismatch"},
         OsmErrorCase{"NotOsm", "<?xml version='1.0'?>\n<gpx/>\n", true, "no <osm> root element"},
         OsmErrorCase{"EmptyFile", "", true, "malformed or truncated file"},
         OsmErrorCase{"LaneletMemberMissing",

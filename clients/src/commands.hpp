@@ -12,4 +12,8 @@ struct CliExit {
   int code = 0;
 };
 
+#ifdef LANEGEO_WITH_DDS
+void addSelftestCommand(CLI::App& app);
+#endif
+
 }  // namespace lanegeo::cli

@@ -8,6 +8,9 @@ int main(int argc, char** argv) {
   CLI::App app{"lanegeo: lane-marking geo-referencing (offline tools and DDS clients)"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "lanegeo 0.1.0");
+#ifdef LANEGEO_WITH_DDS
+  lanegeo::cli::addSelftestCommand(app);
+#endif
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -2,6 +2,7 @@
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
+#include <fastrtps/xmlparser/XMLProfileManager.h>
 #include <cstdlib>
 #include <fstream>
 #include <mutex>
@@ -59,6 +60,12 @@ fdds::DomainParticipantQos loadParticipantQos(const ParticipantOptions& options)
   // Explicit QoS for our participants, and the default for anything else in-process.
   factory->set_default_participant_qos(qos);
   return qos;
+}
+
+void disableIntraprocessDelivery() {
+  eprosima::fastrtps::LibrarySettingsAttributes settings;
+  settings.intraprocess_delivery = eprosima::fastrtps::INTRAPROCESS_OFF;
+  eprosima::fastrtps::xmlparser::XMLProfileManager::library_settings(settings);
 }
 
 Participant::Participant(const ParticipantOptions& options,

@@ -3,12 +3,14 @@
 
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
-#include <fastrtps/xmlparser/XMLProfileManager.h>
 #include <unistd.h>
 
 #include <chrono>
 #include <cstdint>
 #include <thread>
+
+#include "lanegeo/dds/participant.hpp"
+#include "lanegeo/dds/wait.hpp"
 
 namespace lanegeo::test {
 
@@ -16,40 +18,15 @@ namespace lanegeo::test {
 /// same time never see each other's samples.
 inline std::uint32_t testDomain() { return 100U + static_cast<std::uint32_t>(getpid()) % 100U; }
 
-/// Makes participants of one process talk through the UDP loopback transport instead of
-/// Fast DDS's intra-process shortcut, so a test exercises the real wire path.
-inline void disableIntraprocessDelivery() {
-  eprosima::fastrtps::LibrarySettingsAttributes settings;
-  settings.intraprocess_delivery = eprosima::fastrtps::INTRAPROCESS_OFF;
-  eprosima::fastrtps::xmlparser::XMLProfileManager::library_settings(settings);
+inline void disableIntraprocessDelivery() { dds::disableIntraprocessDelivery(); }
+
+inline bool waitForMatch(eprosima::fastdds::dds::DataWriter& writer, int count) {
+  return dds::waitForMatch(writer, count, std::chrono::seconds(10));
 }
 
-/// Waits (at most `timeout`) until `writer` has matched at least `count` readers.
-inline bool waitForMatch(eprosima::fastdds::dds::DataWriter& writer, int count,
-                         std::chrono::milliseconds timeout = std::chrono::seconds(10)) {
-  const auto deadline = std::chrono::steady_clock::now() + timeout;
-  eprosima::fastdds::dds::PublicationMatchedStatus status;
-  while (std::chrono::steady_clock::now() < deadline) {
-    writer.get_publication_matched_status(status);
-    if (status.current_count >= count) return true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  return false;
-}
-
-/// Takes the next sample of `reader`, waiting at most `timeout`.
 template <class T>
-bool takeOne(eprosima::fastdds::dds::DataReader& reader, T& sample,
-             std::chrono::milliseconds timeout = std::chrono::seconds(10)) {
-  const auto deadline = std::chrono::steady_clock::now() + timeout;
-  eprosima::fastdds::dds::SampleInfo info;
-  while (std::chrono::steady_clock::now() < deadline) {
-    reader.wait_for_unread_message(eprosima::fastrtps::Duration_t(0, 100000000));
-    if (reader.take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK && info.valid_data) {
-      return true;
-    }
-  }
-  return false;
+bool takeOne(eprosima::fastdds::dds::DataReader& reader, T& sample) {
+  return dds::takeOne(reader, sample, std::chrono::seconds(10));
 }
 
 }  // namespace lanegeo::test

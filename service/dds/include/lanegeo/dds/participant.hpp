@@ -42,6 +42,11 @@ std::string defaultProfilePath();
 /// named participant profile, also made the factory's default participant QoS.
 eprosima::fastdds::dds::DomainParticipantQos loadParticipantQos(const ParticipantOptions& options);
 
+/// Makes participants of one process exchange data through their transport (UDP on
+/// loopback) instead of Fast DDS's intra-process shortcut; call before creating them.
+/// For self-tests and tests that must exercise the real wire path.
+void disableIntraprocessDelivery();
+
 /// Owns a DomainParticipant, one publisher, one subscriber, and the topics, writers and
 /// readers created through it; the destructor deletes them all.
 class Participant {

@@ -1,6 +1,9 @@
+# One test file per component of lanegeo_io.
 lanegeo_add_gtest(NAME io_unit_tests
   SOURCES
+    test_projection.cpp
     test_osm_map_loader.cpp
+    test_geojson_map_loader.cpp
   LIBS lanegeo_io
   LABELS unit)
 target_include_directories(io_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

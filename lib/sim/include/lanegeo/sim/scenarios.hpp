@@ -1,0 +1,33 @@
+// Named scenarios mirroring the paper's sessions (Karlsruhe, urban + rural).
+//   town-rural  ~7 km: rural loop, then the town grid   (sessions 1-2)
+//   urban       ~6 km: town grid only                   (session 3)
+//   rural       ~0.7 km: one rural road                 (session 4)
+//   motorway    ~5 km: dual carriageway, 6 m / 12 m dashes
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "lanegeo/sim/drive_config.hpp"
+#include "lanegeo/sim/network_config.hpp"
+#include "lanegeo/sim/simulated_drive.hpp"
+
+namespace lanegeo::sim {
+
+/// The seed the evaluation uses when none is given.
+inline constexpr std::uint64_t kDefaultScenarioSeed = 1;
+
+std::vector<std::string> scenarioNames();
+
+/// Unknown name -> std::invalid_argument listing the valid names.
+SimulatedDrive simulateScenario(const std::string& name, std::uint64_t seed);
+
+/// The configs a scenario uses (for tools that want to vary them).
+struct ScenarioSetup {
+  NetworkConfig network;
+  DriveConfig drive;  // dash patterns and speed limits are filled from the network
+};
+ScenarioSetup scenarioSetup(const std::string& name);
+
+}  // namespace lanegeo::sim

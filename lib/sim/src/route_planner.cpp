@@ -1,0 +1,140 @@
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "lane_graph.hpp"
+#include "lanegeo/sim/rng.hpp"
+#include "lanegeo/sim/route.hpp"
+#include "polyline_ops.hpp"
+
+namespace lanegeo::sim {
+namespace {
+using geom::Vec2;
+constexpr double kTurnaroundMinArmM = 5.0;  // a turnaround swings at least this far out
+
+double headingSpread(const LaneGraph& g, const std::vector<std::size_t>& succ) {
+  double spread = 0.0;
+  for (std::size_t a = 0; a < succ.size(); ++a) {
+    for (std::size_t b = a + 1; b < succ.size(); ++b) {
+      const Vec2& ha = g.traversals[succ[a]].end_heading;
+      const Vec2& hb = g.traversals[succ[b]].end_heading;
+      spread = std::max(spread, std::abs(std::atan2(ha.x() * hb.y() - ha.y() * hb.x(), ha.dot(hb))));
+    }
+  }
+  return spread;
+}
+
+// Least visited candidate, ties broken at random (prefer_unvisited), else uniform.
+std::size_t choose(const std::vector<std::size_t>& cands, const std::vector<int>& visits, bool prefer_unvisited,
+                   Rng& rng) {
+  if (!prefer_unvisited) return cands[rng.index(cands.size())];
+  int least = visits[cands.front()];
+  for (std::size_t c : cands) least = std::min(least, visits[c]);
+  std::vector<std::size_t> best;
+  for (std::size_t c : cands) if (visits[c] == least) best.push_back(c);
+  return best[rng.index(best.size())];
+}
+
+void append(PlannedRoute& r, const core::Polyline2& pts, std::uint64_t lane_id) {
+  for (const Vec2& p : pts) {
+    if (!r.path.empty()) {
+      const double d = (p - r.path.back()).norm();
+      if (d < 1e-6) continue;
+      r.segment_lane_ids.push_back(lane_id);
+      r.length_m += d;
+    }
+    r.path.push_back(p);
+  }
+}
+}  // namespace
+
+PlannedRoute planRoute(const io::MapData& map, const RouteConfig& config,
+                       double junction_min_heading_spread_deg, std::uint64_t seed) {
+  const LaneGraph g = buildLaneGraph(map, config.successor_join_tolerance_m,
+                                     config.successor_max_heading_change_deg);
+  if (g.traversals.empty()) {
+    throw std::invalid_argument("planRoute: the map has no drivable lane with a usable centre line (" +
+                                std::to_string(map.lanes.size()) + " lanes given)");
+  }
+  Rng rng = makeRng(seed, RngStream::Route);
+  PlannedRoute route;
+  route.warnings = g.warnings;
+  std::size_t current = 0;
+  if (config.start_lane_id != 0) {
+    const auto it = std::find_if(g.traversals.begin(), g.traversals.end(),
+                                 [&](const Traversal& t) { return t.lane_id == config.start_lane_id; });
+    if (it == g.traversals.end()) {
+      throw std::invalid_argument("planRoute: start_lane_id " + std::to_string(config.start_lane_id) +
+                                  " is not a drivable lane of the map");
+    }
+    current = static_cast<std::size_t>(it - g.traversals.begin());
+  } else {
+    current = rng.index(g.traversals.size());
+  }
+  const double target_m = config.length_km * 1000.0;
+  const double spread_rad = junction_min_heading_spread_deg * 3.14159265358979323846 / 180.0;
+  std::vector<int> visits(g.traversals.size(), 0);
+  for (int step = 0; step < config.max_lane_steps; ++step) {
+    const Traversal& t = g.traversals[current];
+    append(route, t.centre, t.lane_id);
+    route.lane_ids.push_back(t.lane_id);
+    ++visits[current];
+    if (route.length_m >= target_m) break;
+    if (!t.successors.empty()) {
+      if (t.successors.size() >= 2 && headingSpread(g, t.successors) > spread_rad) {
+        route.junction_s_m.push_back(route.length_m);
+      }
+      current = choose(t.successors, visits, config.prefer_unvisited, rng);
+      continue;
+    }
+    // Dead end: turn around onto the nearest lane start nearby (not the lane just driven).
+    std::vector<std::size_t> near;
+    for (std::size_t j : g.startsNear(t.centre.back(), config.turnaround_search_radius_m)) {
+      if (j != current && g.traversals[j].lane_id != t.lane_id) near.push_back(j);
+    }
+    if (near.empty()) {
+      route.stopped_early = true;
+      route.warnings.push_back("route: dead end at lane " + std::to_string(t.lane_id) + " after " +
+                               std::to_string(route.length_m) + " m with no lane starting within " +
+                               std::to_string(config.turnaround_search_radius_m) + " m; drive stopped early");
+      break;
+    }
+    const std::size_t next = choose(near, visits, true, rng);
+    const Traversal& u = g.traversals[next];
+    const Vec2 p0 = t.centre.back(), p1 = u.centre.front();
+    core::Polyline2 turn = geom::bezierConnector(p0, t.end_heading, p1, u.start_heading, 0.5);
+    if ((p1 - p0).norm() < 2.0 * kTurnaroundMinArmM) {  // tight U-turn: swing out past the lane end
+      const Vec2 c0 = p0 + kTurnaroundMinArmM * t.end_heading, c1 = p1 - kTurnaroundMinArmM * u.start_heading;
+      turn.clear();
+      for (int i = 0; i <= 40; ++i) {
+        const double s = i / 40.0, v = 1.0 - s;
+        turn.push_back(v * v * v * p0 + 3.0 * v * v * s * c0 + 3.0 * v * s * s * c1 + s * s * s * p1);
+      }
+    }
+    append(route, turn, 0);
+    ++route.turnarounds;
+    current = next;
+  }
+  if (route.length_m < target_m && !route.stopped_early) {
+    route.stopped_early = true;
+    route.warnings.push_back("route: lane step limit reached after " + std::to_string(route.length_m) + " m");
+  }
+  if (route.length_m > target_m) {  // cut to the asked length
+    const auto cum = geom::cumulativeLengths(route.path);
+    std::size_t keep = 1;
+    while (keep < cum.size() && cum[keep] < target_m) ++keep;
+    const Vec2 end = geom::pointAt(route.path, cum, target_m);
+    const std::uint64_t cut_lane = route.segment_lane_ids[std::min(keep - 1, route.segment_lane_ids.size() - 1)];
+    route.path.resize(keep);
+    route.segment_lane_ids.resize(keep - 1);
+    if ((end - route.path.back()).norm() > 1e-9) {
+      route.path.push_back(end);
+      route.segment_lane_ids.push_back(cut_lane);
+    }
+    route.length_m = target_m;
+    while (!route.junction_s_m.empty() && route.junction_s_m.back() > target_m) route.junction_s_m.pop_back();
+  }
+  return route;
+}
+
+}  // namespace lanegeo::sim

@@ -1,4 +1,19 @@
 # lanegeo_core: the method. Eigen and Ceres only: no DDS, no file I/O, no printing.
-add_library(lanegeo_core INTERFACE)
-target_include_directories(lanegeo_core INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(lanegeo_core INTERFACE Eigen3::Eigen)
+add_library(lanegeo_core
+  src/covariance.cpp
+  src/da_lmr.cpp
+  src/dc_sac.cpp
+  src/estimate.cpp
+  src/lane_map.cpp
+  src/local_map.cpp
+  src/localizer.cpp
+  src/localizer_config.cpp
+  src/polyline.cpp
+  src/pseudo_entropy.cpp
+  src/residuals.cpp
+  src/search_area.cpp
+  src/window_graph.cpp)
+target_include_directories(lanegeo_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(lanegeo_core PUBLIC Eigen3::Eigen Ceres::ceres PRIVATE nanoflann::nanoflann)
+set_target_properties(lanegeo_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+lanegeo_target_warnings(lanegeo_core)

@@ -51,6 +51,37 @@ struct Pose2 {
   }
 };
 
+/// Pose as the 3-vector (x, y, yaw) the solvers use.
+inline Eigen::Vector3d toVector(const Pose2& p) { return {p.x, p.y, p.yaw}; }
+inline Pose2 fromVector(const Eigen::Vector3d& v) { return {v.x(), v.y(), normalizeAngle(v.z())}; }
+
+/// Left Jacobian factor V(theta) of SE(2): t = V(theta) * rho (rho = translational tangent).
+inline Eigen::Matrix2d se2V(double theta) {
+  double a = 1.0, b = 0.0;  // sin(theta)/theta, (1 - cos(theta))/theta
+  if (std::abs(theta) > 1e-9) {
+    a = std::sin(theta) / theta;
+    b = (1.0 - std::cos(theta)) / theta;
+  } else {
+    b = 0.5 * theta;  // series of (1 - cos t)/t around 0
+  }
+  Eigen::Matrix2d v;
+  v << a, -b, b, a;
+  return v;
+}
+
+/// Exponential map se(2) -> SE(2): tangent (rho_x, rho_y, theta).
+inline Pose2 expSE2(const Eigen::Vector3d& xi) {
+  const Eigen::Vector2d t = se2V(xi.z()) * xi.head<2>();
+  return {t.x(), t.y(), normalizeAngle(xi.z())};
+}
+
+/// Logarithm SE(2) -> se(2), inverse of expSE2 for yaw in (-pi, pi].
+inline Eigen::Vector3d logSE2(const Pose2& p) {
+  const double theta = normalizeAngle(p.yaw);
+  const Eigen::Vector2d rho = se2V(theta).inverse() * p.translation();
+  return {rho.x(), rho.y(), theta};
+}
+
 /// A pose with its time stamp (seconds, the dataset's clock).
 struct StampedPose {
   double stamp = 0.0;  // s

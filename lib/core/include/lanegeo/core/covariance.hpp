@@ -1,0 +1,59 @@
+// Dynamic covariance adjustment (paper Sec. V).
+//   Eq. 9:  Σ_i = Ψ(ΔT_{i-W}, ..., ΔT_i): each correction ΔT_j applied to the origin of the
+//           sensor frame gives the pose p_j = (x_j, y_j, θ_j); Σ_i is their sample
+//           covariance (denominator n - 1). Lanegeo's Ψ raises each diagonal entry to at
+//           least its floor (adding a non-negative diagonal keeps Σ_i positive
+//           semi-definite), and returns the initial covariance while fewer than
+//           min_samples corrections are known.
+//   Eq. 10: f(d) = R(θ) d + t maps a detection d from the sensor frame.
+//   Eq. 11: J = ∂f/∂(x, y, θ) = [1 0 -x_d sinθ - y_d cosθ;  0 1  x_d cosθ - y_d sinθ].
+//           (The paper prints +y_d sinθ in the last entry; the derivative of
+//           x_d sinθ + y_d cosθ is x_d cosθ - y_d sinθ, which is what is used here and
+//           what the finite-difference test checks.)
+//   Eq. 12: Σ_ik = J Σ_i Jᵀ, and Ω_ik = Σ_ik⁻¹ after adding the detector noise σ_d² I.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstddef>
+#include <deque>
+
+#include "lanegeo/core/se2.hpp"
+
+namespace lanegeo::core {
+
+struct CovarianceConfig {
+  bool enabled = true;              // false: every landmark gets fixed_sigma_m
+  // W of Eq. 9 (frames). 10 frames = 1 s at 10 Hz: long enough for a meaningful spread
+  // (≥ 3 DoF need ≥ 4 samples), short enough that one aliasing jump stops inflating Σ
+  // after a second, which is also roughly one sliding-window length.
+  std::size_t window_frames = 10;
+  std::size_t min_samples = 3;      // below: Σ_i = initial covariance
+  double floor_sigma_xy_m = 0.03;   // floor of the x and y standard deviation (m)
+  double floor_sigma_yaw_rad = 0.003;  // floor of the yaw standard deviation (rad)
+  double initial_sigma_xy_m = 0.5;     // while the window fills (m)
+  double initial_sigma_yaw_rad = 0.02; // while the window fills (rad)
+  double detection_sigma_m = 0.05;     // detector point noise added to Σ_ik (m)
+  double fixed_sigma_m = 0.10;         // landmark sigma when adjustment is disabled (m)
+};
+
+/// The last W corrections ΔT and their covariance Ψ (Eq. 9).
+class CorrectionWindow {
+ public:
+  void push(const Pose2& correction, std::size_t window_frames);
+  void clear() { corrections_.clear(); }
+  std::size_t size() const { return corrections_.size(); }
+  /// Eq. 9 with floor and fill value as described above (sensor frame, x y θ order).
+  Eigen::Matrix3d covariance(const CovarianceConfig& config) const;
+
+ private:
+  std::deque<Pose2> corrections_;
+};
+
+/// Eq. 11 at detection d (sensor frame, m) and yaw θ (rad).
+Eigen::Matrix<double, 2, 3> detectionJacobian(const Eigen::Vector2d& d, double theta);
+
+/// Eq. 12 plus detector noise: J Σ Jᵀ + σ_d² I (sensor frame, m²).
+Eigen::Matrix2d propagateCovariance(const Eigen::Vector2d& d, double theta,
+                                    const Eigen::Matrix3d& sigma_i, double detection_sigma_m);
+
+}  // namespace lanegeo::core

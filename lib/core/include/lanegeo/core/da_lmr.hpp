@@ -1,0 +1,44 @@
+// DA-LMR, the delta-angle lane-marking representation (paper Eq. 6): every polyline is
+// resampled at a fixed step and each point becomes p = (x, y, Δα·w). Lanegeo uses the
+// absolute Δα so that the representation does not depend on the direction in which a
+// marking was drawn (maps and detectors disagree about it).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "lanegeo/core/marking.hpp"
+
+namespace lanegeo::core {
+
+struct DalmrConfig {
+  // Resampling step of map and detections (m). 1 m: the detector's own point spacing, so
+  // no detection information is thrown away; map precision does not depend on it because
+  // landmarks are refined to the foot point on the map segment (see Association).
+  double resample_step_m = 1.0;
+  // w of Eq. 6 (m per rad): third coordinate = |Δα| * w. 0.5 m/rad keeps the detector's
+  // Δα noise at 1 m spacing (≈0.12 rad for 5 cm point noise) at ≈6 cm, well inside the
+  // inlier threshold, while a sharp 90° corner stands ≈0.8 m out of the plane.
+  double delta_angle_weight_m_per_rad = 0.5;
+};
+
+/// One DA-LMR point (Eq. 6) plus what the association needs about its marking.
+struct DalmrPoint {
+  Eigen::Vector2d position = Eigen::Vector2d::Zero();  // m (frame of its polyline)
+  double weighted_delta_angle_m = 0.0;                 // |Δα| * w, m
+  Eigen::Vector2d tangent = Eigen::Vector2d::UnitX();  // unit, along the polyline
+  std::uint32_t polyline = 0;                          // index of its polyline
+};
+
+/// Resamples a clean polyline (see cleanPolyline) and builds its DA-LMR points.
+std::vector<DalmrPoint> dalmrPoints(const Polyline2& clean_points, std::uint32_t polyline_index,
+                                    const DalmrConfig& config, std::size_t max_points);
+
+/// Squared distance between two DA-LMR points in the 3-D space of Eq. 6 (m²).
+inline double dalmrDistanceSquared(const Eigen::Vector2d& a, double a_w, const Eigen::Vector2d& b,
+                                   double b_w) {
+  const double dw = a_w - b_w;
+  return (a - b).squaredNorm() + dw * dw;
+}
+
+}  // namespace lanegeo::core

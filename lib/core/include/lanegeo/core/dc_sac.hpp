@@ -1,0 +1,84 @@
+// DC-SAC, distance-compatible sample consensus (paper Sec. IV-B), searching corrections ΔT
+// of the predicted pose x̄ inside the search area Φ_i (vehicle frame of x̄).
+//
+// Per hypothesis: sample a pair of detection points (d_a, d_b) at least min_pair_distance
+// apart (preferring non-parallel tangents, which fix all three DoF); the map candidates
+// for each are the local-map points inside the disc that Φ_i allows around x̄·d (grid
+// query), with a compatible tangent (|angle| ≤ θ_max + tol, direction-free) and DA-LMR Δα;
+// a map pair (l_a, l_b) is distance compatible when | ‖l_a - l_b‖ - ‖d_a - d_b‖ | ≤ tol in
+// the 3-D DA-LMR space of Eq. 6. The 2-point Procrustes solution in closed form gives ΔT
+// (yaw from atan2 of cross and dot: sign-safe). Hypotheses outside Φ_i are discarded.
+//
+// Score (lower is better): truncated squared DA-LMR distance of a fixed random subset of
+// detection points to their nearest map point, Σ min(e², τ²) / (n τ²) ∈ [0, 1]; a far
+// outlier costs at most τ², so it cannot dominate. Scoring stops early once the partial
+// sum exceeds the best full sum (exact: it cannot win any more). The identity ΔT is always
+// scored first, so DC-SAC never returns something worse than NN by its own score.
+// The winner is refined by damped Gauss-Newton on the point-to-line errors of its inliers
+// (kept only if it stays inside Φ_i and does not worsen the score).
+// Φ_i = 0 reduces exactly to NN radius association at ΔT = identity (no sampling, no refit).
+#pragma once
+
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include "lanegeo/core/local_map.hpp"
+#include "lanegeo/core/search_area.hpp"
+#include "lanegeo/core/se2.hpp"
+
+namespace lanegeo::core {
+
+struct DcSacConfig {
+  double search_x_m = 5.0;                 // Φ x_max (vehicle frame, m); paper: 5 m
+  double search_y_m = 5.0;                 // Φ y_max (m); paper: 5 m
+  double search_yaw_rad = 0.2;             // Φ θ_max (rad); paper: 0.2 rad
+  double inlier_threshold_m = 0.3;         // τ: DA-LMR distance of inliers / NN radius (m)
+  double pair_tolerance_m = 0.3;           // distance-compatibility tolerance (m)
+  double min_pair_distance_m = 3.0;        // detection pairs closer than this are not used (m)
+  double tangent_tolerance_rad = 0.15;     // added to θ_max in the tangent test (rad)
+  std::size_t max_hypotheses = 400;        // hard bound on scored hypotheses per frame
+  std::size_t map_pairs_per_sample = 6;    // map pairs tried per sampled detection pair
+  std::size_t max_candidates_per_point = 256;  // map candidates kept per detection point
+  std::size_t score_points = 64;           // detection points in the scoring subset
+  std::size_t refit_iterations = 4;        // Gauss-Newton iterations of the refit
+  double time_budget_ms = 1.5;             // stop sampling after this (ms); safety net
+  SearchArea maxArea() const { return {search_x_m, search_y_m, search_yaw_rad}; }
+};
+
+/// A detection point associated with the map under ΔT*.
+struct Association {
+  std::uint32_t detection = 0;  // index into the detection DA-LMR points
+  std::uint32_t map_point = 0;  // index into LaneMap::points()
+  Eigen::Vector2d landmark = Eigen::Vector2d::Zero();  // foot point on the map marking, world
+  Eigen::Vector2d normal = Eigen::Vector2d::UnitY();   // unit normal of the map marking, world
+  double distance_m = 0.0;                             // DA-LMR distance under ΔT* (m)
+};
+
+struct DcSacResult {
+  Pose2 correction;  // ΔT*: x = x̄ ⊕ ΔT* (vehicle frame of x̄)
+  std::vector<Association> associations;
+  std::size_t inliers = 0;           // = associations.size()
+  double score = 1.0;                // normalised truncated score of ΔT* over all points
+  std::size_t hypotheses_tried = 0;  // scored hypotheses, identity included
+  bool refined = false;              // the least-squares refit was kept
+  bool time_budget_hit = false;
+  bool at_search_bound = false;      // some |ΔT*| component ≥ 95 % of its Φ_i bound
+};
+
+/// `detections`: DA-LMR points in the vehicle frame. `rng`: the caller's seeded engine.
+DcSacResult runDcSac(const std::vector<DalmrPoint>& detections, const LocalMap& local_map,
+                     const Pose2& predicted, const SearchArea& area, const DcSacConfig& config,
+                     std::mt19937_64& rng);
+
+/// NN radius association of all detection points under world pose `pose` (used by DC-SAC
+/// for its final associations and by Φ = 0).
+std::vector<Association> associateNearest(const std::vector<DalmrPoint>& detections,
+                                          const LocalMap& local_map, const Pose2& pose,
+                                          double threshold_m, double* truncated_score);
+
+/// Closed-form 2-point rigid transform mapping (d_a, d_b) onto (l_a, l_b) (same frame).
+Pose2 twoPointTransform(const Eigen::Vector2d& d_a, const Eigen::Vector2d& d_b,
+                        const Eigen::Vector2d& l_a, const Eigen::Vector2d& l_b);
+
+}  // namespace lanegeo::core

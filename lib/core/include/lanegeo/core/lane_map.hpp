@@ -1,0 +1,68 @@
+// The lane-marking map: polylines (world frame) with their stable 64-bit ids and types,
+// pre-resampled into DA-LMR points (Eq. 6) and indexed by a 2-D k-d tree, so that the map
+// points within a radius are found in O(log n + k). Built once, immutable afterwards, and
+// safe to share between threads as std::shared_ptr<const LaneMap> (queries are const and
+// touch no mutable state).
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "lanegeo/core/da_lmr.hpp"
+#include "lanegeo/core/marking.hpp"
+
+namespace lanegeo::core {
+
+struct LaneMapConfig {
+  DalmrConfig dalmr;                           // resampling step and w (shared with detections)
+  double min_segment_m = 0.01;                 // closer consecutive points are duplicates (m)
+  std::size_t max_points_per_marking = 200000; // cap after resampling (200 km at 1 m)
+};
+
+/// One map marking as stored: id, type and its range of DA-LMR points.
+struct MapMarkingInfo {
+  std::uint64_t id = 0;
+  MarkingType type = MarkingType::Unknown;
+  std::size_t first_point = 0;  // index into LaneMap::points()
+  std::size_t point_count = 0;
+};
+
+class LaneMap {
+ public:
+  /// Builds the map. Throws std::invalid_argument for an invalid config (naming the field).
+  /// Markings with fewer than 2 usable points are skipped and reported in warnings().
+  LaneMap(const std::vector<MapMarking>& markings, const LaneMapConfig& config = {});
+  ~LaneMap();
+  LaneMap(const LaneMap&) = delete;
+  LaneMap& operator=(const LaneMap&) = delete;
+
+  static std::shared_ptr<const LaneMap> build(const std::vector<MapMarking>& markings,
+                                              const LaneMapConfig& config = {});
+
+  const LaneMapConfig& config() const { return config_; }
+  const std::vector<DalmrPoint>& points() const { return points_; }
+  const std::vector<MapMarkingInfo>& markings() const { return markings_; }
+  /// Index into markings() of the marking a point belongs to (DalmrPoint::polyline).
+  const MapMarkingInfo& markingOf(std::size_t point_index) const {
+    return markings_[points_[point_index].polyline];
+  }
+  const std::vector<std::string>& warnings() const { return warnings_; }
+  bool empty() const { return points_.empty(); }
+
+  /// Appends to `out` the indices of all points within `radius_m` of `centre` (any order).
+  /// O(log n + k) through the k-d tree.
+  void radiusQuery(const Eigen::Vector2d& centre, double radius_m,
+                   std::vector<std::uint32_t>& out) const;
+
+ private:
+  struct Index;
+  LaneMapConfig config_;
+  std::vector<DalmrPoint> points_;
+  std::vector<MapMarkingInfo> markings_;
+  std::vector<std::string> warnings_;
+  std::unique_ptr<Index> index_;
+};
+
+}  // namespace lanegeo::core

@@ -1,0 +1,45 @@
+// The map points near the predicted pose of one frame, copied out of the LaneMap (one
+// k-d tree radius query, O(log n + k)) into a uniform grid so that the many nearest-
+// neighbour queries of DC-SAC scoring cost O(1) each, independent of the map size.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "lanegeo/core/lane_map.hpp"
+
+namespace lanegeo::core {
+
+class LocalMap {
+ public:
+  /// Collects the map points within `radius_m` of `centre` (world) and grids them with
+  /// cells of `cell_m` (m, > 0). Reuses its buffers between frames.
+  void build(const LaneMap& map, const Eigen::Vector2d& centre, double radius_m, double cell_m);
+
+  std::size_t size() const { return points_.size(); }
+  bool empty() const { return points_.empty(); }
+  const DalmrPoint& point(std::size_t k) const { return points_[k]; }
+  std::uint32_t mapIndex(std::size_t k) const { return map_index_[k]; }
+
+  /// Local index of the point closest to (p, w) in DA-LMR space (Eq. 6) among those within
+  /// planar distance `max_dist_m` (must be ≤ the cell size); -1 if none. `dist2` gets the
+  /// squared DA-LMR distance.
+  int nearest(const Eigen::Vector2d& p, double weighted_delta_m, double max_dist_m,
+              double* dist2) const;
+
+  /// Appends local indices of all points within planar `radius_m` of p.
+  void within(const Eigen::Vector2d& p, double radius_m, std::vector<std::uint32_t>& out) const;
+
+ private:
+  bool cellOf(const Eigen::Vector2d& p, long* cx, long* cy) const;
+  std::vector<DalmrPoint> points_;
+  std::vector<std::uint32_t> map_index_;
+  std::vector<std::uint32_t> query_buffer_;
+  std::vector<std::uint32_t> cell_start_;  // CSR: cell c holds order_[cell_start_[c] .. [c+1])
+  std::vector<std::uint32_t> order_;
+  Eigen::Vector2d origin_ = Eigen::Vector2d::Zero();
+  double cell_m_ = 1.0;
+  long nx_ = 0, ny_ = 0;
+};
+
+}  // namespace lanegeo::core

@@ -1,0 +1,125 @@
+// Ceres residuals of the sliding-window graph (paper Eqs. 1-3). A pose block is the array
+// (x, y, θ) in the world frame (m, m, rad).
+#pragma once
+
+#include <ceres/ceres.h>
+
+#include <Eigen/Core>
+#include <cmath>
+
+namespace lanegeo::core {
+
+/// Eq. 1, point-to-line form: r = nᵀ (R_i d_ik + t_i - l_ik) / σ_ik, with n the unit normal
+/// of the map marking at l_ik and σ_ik² = nᵀ Σ_ik n (Σ_ik of Eq. 12, world frame). The map
+/// marking is continuous, so the landmark's position along it is not observed by a single
+/// detection point; this form does not invent that observation (it would pin the
+/// along-track position to whatever the association pose was).
+class PointToLineResidual final : public ceres::SizedCostFunction<1, 3> {
+ public:
+  PointToLineResidual(const Eigen::Vector2d& detection, const Eigen::Vector2d& landmark,
+                      const Eigen::Vector2d& normal, double sigma_m);
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override;
+
+ private:
+  Eigen::Vector2d d_, l_, n_;
+  double inv_sigma_;
+};
+
+/// Eq. 1 as written: r = L (R_i d_ik + t_i - l_ik), LᵀL = Ω_ik = Σ_ik⁻¹ (world frame).
+class PointToPointResidual final : public ceres::SizedCostFunction<2, 3> {
+ public:
+  PointToPointResidual(const Eigen::Vector2d& detection, const Eigen::Vector2d& landmark,
+                       const Eigen::Matrix2d& covariance_world);
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override;
+
+ private:
+  Eigen::Vector2d d_, l_;
+  Eigen::Matrix2d sqrt_info_;
+};
+
+/// Eq. 2 between consecutive frames i, j (6 residuals):
+///   √ω_t (R_iᵀ (t_j - t_i) - t̂_ij)       (2)
+///   √ω_R vec(R_iᵀ R_j - R̂_ij)            (4, Frobenius norm)
+/// with (t̂_ij, R̂_ij) the odometry's relative motion. ‖R(a) - R(b)‖_F² = 4 (1 - cos(a - b))
+/// ≈ 2 (a - b)², so ω_R = 1 / (2 σ_θ²) for a yaw standard deviation σ_θ.
+struct OdometryResidual {
+  OdometryResidual(const Eigen::Vector2d& t_ij, double yaw_ij, double sqrt_w_t, double sqrt_w_r)
+      : t_ij_(t_ij), c_(std::cos(yaw_ij)), s_(std::sin(yaw_ij)), sw_t_(sqrt_w_t), sw_r_(sqrt_w_r) {}
+  template <typename T>
+  bool operator()(const T* xi, const T* xj, T* r) const {
+    using std::cos;
+    using std::sin;
+    const T ci = cos(xi[2]), si = sin(xi[2]);
+    const T dx = xj[0] - xi[0], dy = xj[1] - xi[1];
+    r[0] = T(sw_t_) * (ci * dx + si * dy - T(t_ij_.x()));
+    r[1] = T(sw_t_) * (-si * dx + ci * dy - T(t_ij_.y()));
+    const T dyaw = xj[2] - xi[2];  // R_iᵀ R_j = R(θ_j - θ_i)
+    const T c = cos(dyaw), s = sin(dyaw);
+    r[2] = T(sw_r_) * (c - T(c_));
+    r[3] = T(sw_r_) * (-s + T(s_));
+    r[4] = T(sw_r_) * (s - T(s_));
+    r[5] = T(sw_r_) * (c - T(c_));
+    return true;
+  }
+  static ceres::CostFunction* create(const Eigen::Vector2d& t_ij, double yaw_ij,
+                                     double sigma_t_m, double sigma_yaw_rad);
+
+ private:
+  Eigen::Vector2d t_ij_;
+  double c_, s_, sw_t_, sw_r_;
+};
+
+/// Gaussian prior on one pose: r = L (x - x0) with the yaw difference wrapped, LᵀL = Λ.
+/// Carries the marginalised information of frames that left the window.
+struct PosePriorResidual {
+  PosePriorResidual(const Eigen::Vector3d& mean, const Eigen::Matrix3d& sqrt_info)
+      : mean_(mean), sqrt_info_(sqrt_info) {}
+  template <typename T>
+  bool operator()(const T* x, T* r) const {
+    using std::atan2;
+    using std::cos;
+    using std::sin;
+    const T dyaw = atan2(sin(x[2] - T(mean_.z())), cos(x[2] - T(mean_.z())));
+    const T e[3] = {x[0] - T(mean_.x()), x[1] - T(mean_.y()), dyaw};
+    for (int a = 0; a < 3; ++a) {
+      r[a] = T(0);
+      for (int b = 0; b < 3; ++b) r[a] += T(sqrt_info_(a, b)) * e[b];
+    }
+    return true;
+  }
+  static ceres::CostFunction* create(const Eigen::Vector3d& mean, const Eigen::Matrix3d& info);
+
+ private:
+  Eigen::Vector3d mean_;
+  Eigen::Matrix3d sqrt_info_;
+};
+
+/// Dynamic covariance scaling (Agarwal et al. 2013) as a Ceres loss on s = ‖r‖²:
+/// the residual is scaled by min(1, 2Φ / (Φ + s)); the M-estimator whose IRLS weight ρ'(s)
+/// equals that scale squared is ρ(s) = s for s ≤ Φ, 3Φ - 4Φ² / (Φ + s) above.
+class DcsLoss final : public ceres::LossFunction {
+ public:
+  explicit DcsLoss(double phi) : phi_(phi) {}
+  void Evaluate(double s, double rho[3]) const override;
+
+ private:
+  double phi_;
+};
+
+/// ρ(s) = w s with a weight the caller changes between solves (GNC-TLS outer loop).
+class WeightedLoss final : public ceres::LossFunction {
+ public:
+  explicit WeightedLoss(const double* weight) : weight_(weight) {}
+  void Evaluate(double s, double rho[3]) const override {
+    rho[0] = *weight_ * s;
+    rho[1] = *weight_;
+    rho[2] = 0.0;
+  }
+
+ private:
+  const double* weight_;
+};
+
+}  // namespace lanegeo::core

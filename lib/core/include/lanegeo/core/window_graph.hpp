@@ -1,0 +1,96 @@
+// Sliding-window pose graph (paper Eqs. 1-3) over the last N frames, solved with Ceres.
+// Factors: landmark residuals (Eq. 1, per associated detection point), odometry residuals
+// between consecutive frames (Eq. 2), and one prior on the oldest pose. When a frame leaves
+// the window it is marginalised (Schur complement of its own factors onto the next pose,
+// first order at the current estimate), so its information stays as that prior: no jump at
+// the window boundary. The very first frame's prior is the odometry pose with the
+// odometry's global uncertainty (it anchors the gauge until landmarks do).
+#pragma once
+
+#include <Eigen/Core>
+#include <deque>
+#include <vector>
+
+#include "lanegeo/core/se2.hpp"
+
+namespace lanegeo::core {
+
+enum class RobustLoss { None, Huber, Dcs, GncTls };
+
+struct WindowGraphConfig {
+  // N (frames). 10 frames = 1 s at 10 Hz ≈ 10-15 m of driving: enough overlap for the
+  // odometry chain to smooth per-frame association noise, small enough to solve in well
+  // under a millisecond; the marginalised prior keeps the older information.
+  std::size_t window_frames = 10;
+  double odometry_sigma_translation_m = 0.02;  // per-frame relative translation σ (m)
+  double odometry_sigma_translation_per_m = 0.01;  // + σ per metre travelled (m/m)
+  double odometry_sigma_yaw_rad = 0.002;       // per-frame relative yaw σ (rad)
+  double initial_sigma_xy_m = 3.0;             // prior of the first frame: odometry bias (m)
+  double initial_sigma_yaw_rad = 0.02;         // prior of the first frame (rad)
+  bool point_to_line = true;                   // Eq. 1 projected on the marking normal
+  std::size_t max_landmarks_per_frame = 40;    // associations kept per frame (subsampled)
+  RobustLoss robust_loss = RobustLoss::None;
+  double huber_delta_sigma = 2.0;              // Huber threshold (whitened units)
+  double dcs_phi = 1.0;                        // DCS Φ (whitened squared units)
+  double gnc_noise_bound_sigma = 3.0;          // GNC-TLS c̄ (whitened units)
+  std::size_t gnc_max_outer_iterations = 8;
+  double gnc_mu_factor = 1.4;                  // μ ← μ · factor per outer iteration
+  int max_iterations = 6;                      // Ceres iterations per solve
+  double max_solver_time_s = 0.004;            // Ceres time limit per solve (s)
+};
+
+/// One associated detection point as the graph sees it.
+struct GraphLandmark {
+  Eigen::Vector2d detection = Eigen::Vector2d::Zero();  // vehicle frame (m)
+  Eigen::Vector2d landmark = Eigen::Vector2d::Zero();   // map foot point, world (m)
+  Eigen::Vector2d normal = Eigen::Vector2d::UnitY();    // marking normal, world (unit)
+  Eigen::Matrix2d covariance = Eigen::Matrix2d::Identity() * 0.01;  // Σ_ik, world (m²)
+  double gnc_weight = 1.0;                               // GNC-TLS weight, [0, 1]
+};
+
+struct GraphSolveSummary {
+  int iterations = 0;
+  std::size_t gnc_outer_iterations = 0;
+  double final_cost = 0.0;
+  std::size_t landmark_residuals = 0;
+  bool usable = false;  // Ceres returned a usable solution
+};
+
+class WindowGraph {
+ public:
+  explicit WindowGraph(const WindowGraphConfig& config = {}) : config_(config) {}
+
+  /// Appends a frame: its odometry pose (for Eq. 2), the initial estimate, its landmarks.
+  /// Marginalises the oldest frame first when the window is full.
+  void addFrame(const Pose2& odometry, const Pose2& initial_estimate,
+                std::vector<GraphLandmark> landmarks);
+  GraphSolveSummary solve();
+
+  Pose2 newestPose() const;
+  Pose2 pose(std::size_t k) const;  // 0 = oldest
+  Eigen::Matrix3d newestCovariance() const { return newest_covariance_; }
+  std::size_t size() const { return frames_.size(); }
+  /// Moves every pose and the prior mean by the world transform `correction` (left
+  /// composition) and drops the landmarks of the frames already in the window (their
+  /// associations were made at the old poses). Used for relocalisation.
+  void applyCorrection(const Pose2& correction);
+  void clear();
+
+ private:
+  struct Frame {
+    Pose2 odometry;
+    Eigen::Vector3d x = Eigen::Vector3d::Zero();  // estimate (x, y, θ), θ unwrapped
+    std::vector<GraphLandmark> landmarks;
+  };
+  void marginalizeOldest();
+  double solveOnce(int* iterations, bool* usable);
+  void updateCovariance();
+
+  WindowGraphConfig config_;
+  std::deque<Frame> frames_;
+  Eigen::Vector3d prior_mean_ = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d prior_info_ = Eigen::Matrix3d::Identity();
+  Eigen::Matrix3d newest_covariance_ = Eigen::Matrix3d::Identity();
+};
+
+}  // namespace lanegeo::core

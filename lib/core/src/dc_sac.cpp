@@ -1,0 +1,243 @@
+#include "lanegeo/core/dc_sac.hpp"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+namespace lanegeo::core {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+std::size_t uniformIndex(std::mt19937_64& rng, std::size_t n) {
+  return std::uniform_int_distribution<std::size_t>(0, n - 1)(rng);
+}
+
+Eigen::Vector2d perpendicular(const Eigen::Vector2d& t) { return {-t.y(), t.x()}; }
+
+bool insideArea(const Pose2& d, const SearchArea& a) {
+  return std::abs(d.x) <= a.x_m && std::abs(d.y) <= a.y_m && std::abs(d.yaw) <= a.yaw_rad;
+}
+
+/// Truncated score (sum, m²) of `pose` over `subset`; stops once the sum exceeds `bound`.
+double truncatedSum(const std::vector<DalmrPoint>& det, const std::vector<std::uint32_t>& subset,
+                    const LocalMap& local, const Pose2& pose, double tau, double bound) {
+  const Eigen::Matrix2d r = pose.rotation();
+  const Eigen::Vector2d t = pose.translation();
+  const double tau2 = tau * tau;
+  double sum = 0.0;
+  for (const std::uint32_t k : subset) {
+    double d2 = tau2;
+    const Eigen::Vector2d p = r * det[k].position + t;
+    if (local.nearest(p, det[k].weighted_delta_angle_m, tau, &d2) < 0) d2 = tau2;
+    sum += std::min(d2, tau2);
+    if (sum > bound) break;
+  }
+  return sum;
+}
+
+/// Map candidates of detection point d: inside the disc Φ allows, compatible tangent and Δα.
+void candidates(const DalmrPoint& d, const LocalMap& local, const Pose2& predicted,
+                const SearchArea& area, const DcSacConfig& cfg, std::mt19937_64& rng,
+                std::vector<std::uint32_t>& out) {
+  out.clear();
+  // |R_Δ d + t_Δ - d| ≤ |t_Δ| + |d| θ_max bounds where x̄⊕ΔT can put d (θ ≤ 2 sin(θ/2)).
+  const double radius = std::hypot(area.x_m, area.y_m) + d.position.norm() * area.yaw_rad +
+                        cfg.inlier_threshold_m;
+  local.within(predicted.transform(d.position), radius, out);
+  const Eigen::Vector2d world_tangent = predicted.rotation() * d.tangent;
+  const double min_dot = std::cos(std::min(1.5, area.yaw_rad + cfg.tangent_tolerance_rad));
+  std::size_t kept = 0;
+  for (const std::uint32_t k : out) {
+    const DalmrPoint& l = local.point(k);
+    if (std::abs(l.tangent.dot(world_tangent)) < min_dot) continue;
+    if (std::abs(l.weighted_delta_angle_m - d.weighted_delta_angle_m) > cfg.pair_tolerance_m)
+      continue;
+    out[kept++] = k;
+  }
+  out.resize(kept);
+  if (out.size() > cfg.max_candidates_per_point) {  // random subset, partial Fisher-Yates
+    for (std::size_t i = 0; i < cfg.max_candidates_per_point; ++i)
+      std::swap(out[i], out[i + uniformIndex(rng, out.size() - i)]);
+    out.resize(cfg.max_candidates_per_point);
+  }
+}
+
+/// Damped Gauss-Newton on point-to-line errors of the inliers of `delta` (vehicle frame of x̄).
+Pose2 refit(const std::vector<DalmrPoint>& det, const LocalMap& local, const Pose2& predicted,
+            Pose2 delta, const DcSacConfig& cfg) {
+  for (std::size_t it = 0; it < cfg.refit_iterations; ++it) {
+    const std::vector<Association> assoc =
+        associateNearest(det, local, predicted.compose(delta), cfg.inlier_threshold_m, nullptr);
+    if (assoc.size() < 3) break;
+    const Eigen::Matrix2d rp_t = predicted.rotation().transpose();
+    const Eigen::Matrix2d r = delta.rotation();
+    Eigen::Matrix2d dr;  // dR/dθ
+    dr << -std::sin(delta.yaw), -std::cos(delta.yaw), std::cos(delta.yaw), -std::sin(delta.yaw);
+    Eigen::Matrix3d h = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d g = Eigen::Vector3d::Zero();
+    for (const Association& a : assoc) {
+      const Eigen::Vector2d n = rp_t * a.normal;                                   // x̄ frame
+      const Eigen::Vector2d l = predicted.inverse().transform(a.landmark);         // x̄ frame
+      const Eigen::Vector2d d = det[a.detection].position;
+      const double res = n.dot(r * d + delta.translation() - l);
+      const Eigen::Vector3d j(n.x(), n.y(), n.dot(dr * d));
+      h += j * j.transpose();
+      g += j * res;
+    }
+    // Damping: straight roads leave the along-track direction unobserved; λ keeps it put.
+    h += (1e-6 + 1e-3 * h.trace() / 3.0) * Eigen::Matrix3d::Identity();
+    const Eigen::Vector3d step = -h.ldlt().solve(g);
+    if (!step.allFinite()) break;
+    delta = {delta.x + step.x(), delta.y + step.y(), normalizeAngle(delta.yaw + step.z())};
+    if (step.head<2>().norm() < 1e-4 && std::abs(step.z()) < 1e-5) break;
+  }
+  return delta;
+}
+
+}  // namespace
+
+Pose2 twoPointTransform(const Eigen::Vector2d& d_a, const Eigen::Vector2d& d_b,
+                        const Eigen::Vector2d& l_a, const Eigen::Vector2d& l_b) {
+  const Eigen::Vector2d u = d_b - d_a, v = l_b - l_a;
+  const double yaw = std::atan2(u.x() * v.y() - u.y() * v.x(), u.dot(v));
+  Pose2 out{0.0, 0.0, normalizeAngle(yaw)};
+  const Eigen::Vector2d t = 0.5 * (l_a + l_b) - out.rotation() * (0.5 * (d_a + d_b));
+  out.x = t.x();
+  out.y = t.y();
+  return out;
+}
+
+std::vector<Association> associateNearest(const std::vector<DalmrPoint>& det,
+                                          const LocalMap& local, const Pose2& pose,
+                                          double threshold_m, double* truncated_score) {
+  std::vector<Association> out;
+  out.reserve(det.size());
+  const double tau2 = threshold_m * threshold_m;
+  double sum = 0.0;
+  for (std::size_t k = 0; k < det.size(); ++k) {
+    const Eigen::Vector2d p = pose.transform(det[k].position);
+    double d2 = tau2;
+    const int j = local.nearest(p, det[k].weighted_delta_angle_m, threshold_m, &d2);
+    if (j < 0 || d2 > tau2) {
+      sum += tau2;
+      continue;
+    }
+    sum += d2;
+    const DalmrPoint& l = local.point(static_cast<std::size_t>(j));
+    Association a;
+    a.detection = static_cast<std::uint32_t>(k);
+    a.map_point = local.mapIndex(static_cast<std::size_t>(j));
+    // Foot point on the marking's tangent line: removes the along-line quantisation of
+    // the resampling step (the map marking is continuous between its DA-LMR points).
+    a.landmark = l.position + l.tangent * l.tangent.dot(p - l.position);
+    a.normal = perpendicular(l.tangent);
+    a.distance_m = std::sqrt(d2);
+    out.push_back(a);
+  }
+  if (truncated_score != nullptr)
+    *truncated_score = det.empty() ? 1.0 : sum / (tau2 * static_cast<double>(det.size()));
+  return out;
+}
+
+DcSacResult runDcSac(const std::vector<DalmrPoint>& det, const LocalMap& local,
+                     const Pose2& predicted, const SearchArea& area, const DcSacConfig& cfg,
+                     std::mt19937_64& rng) {
+  DcSacResult result;
+  const double tau = cfg.inlier_threshold_m;
+  if (det.empty() || local.empty()) return result;
+  result.hypotheses_tried = 1;  // the identity
+  if (!area.isZero() && det.size() >= 2) {
+    const auto start = Clock::now();
+    std::vector<std::uint32_t> subset(det.size());
+    for (std::size_t k = 0; k < det.size(); ++k) subset[k] = static_cast<std::uint32_t>(k);
+    const std::size_t n_score = std::min(cfg.score_points, det.size());
+    for (std::size_t i = 0; i < n_score; ++i)
+      std::swap(subset[i], subset[i + uniformIndex(rng, det.size() - i)]);
+    subset.resize(n_score);
+    double best_sum = truncatedSum(det, subset, local, predicted, tau,
+                                   std::numeric_limits<double>::infinity());
+    Pose2 best;  // identity
+    std::vector<std::uint32_t> cand_a, cand_b, compatible;
+    const double cos_parallel = std::cos(0.5);  // ≈ 29°: pairs below are "parallel"
+    const std::size_t max_samples = 4 * cfg.max_hypotheses + 16;  // bounds empty samples too
+    for (std::size_t sample = 0; sample < max_samples; ++sample) {
+      if (result.hypotheses_tried >= cfg.max_hypotheses) break;
+      if ((sample & 7U) == 7U &&
+          std::chrono::duration<double, std::milli>(Clock::now() - start).count() >
+              cfg.time_budget_ms) {
+        result.time_budget_hit = true;
+        break;
+      }
+      const std::size_t a = uniformIndex(rng, det.size());
+      std::size_t b = det.size();
+      for (int attempt = 0; attempt < 8; ++attempt) {
+        const std::size_t c = uniformIndex(rng, det.size());
+        if ((det[c].position - det[a].position).norm() < cfg.min_pair_distance_m) continue;
+        b = c;
+        if (std::abs(det[c].tangent.dot(det[a].tangent)) < cos_parallel) break;
+      }
+      if (b == det.size()) continue;
+      candidates(det[a], local, predicted, area, cfg, rng, cand_a);
+      if (cand_a.empty()) continue;
+      candidates(det[b], local, predicted, area, cfg, rng, cand_b);
+      if (cand_b.empty()) continue;
+      const double d_ab = std::sqrt(dalmrDistanceSquared(
+          det[a].position, det[a].weighted_delta_angle_m, det[b].position,
+          det[b].weighted_delta_angle_m));
+      for (std::size_t m = 0; m < cfg.map_pairs_per_sample; ++m) {
+        if (result.hypotheses_tried >= cfg.max_hypotheses) break;
+        const DalmrPoint& la = local.point(cand_a[uniformIndex(rng, cand_a.size())]);
+        compatible.clear();
+        for (const std::uint32_t k : cand_b) {
+          const DalmrPoint& lb = local.point(k);
+          const double l_ab = std::sqrt(dalmrDistanceSquared(
+              la.position, la.weighted_delta_angle_m, lb.position, lb.weighted_delta_angle_m));
+          if (std::abs(l_ab - d_ab) <= cfg.pair_tolerance_m) compatible.push_back(k);
+        }
+        if (compatible.empty()) continue;
+        const DalmrPoint& lb = local.point(compatible[uniformIndex(rng, compatible.size())]);
+        const Pose2 inv = predicted.inverse();
+        const Pose2 delta = twoPointTransform(det[a].position, det[b].position,
+                                              inv.transform(la.position), inv.transform(lb.position));
+        if (!insideArea(delta, area)) continue;
+        ++result.hypotheses_tried;
+        const double sum = truncatedSum(det, subset, local, predicted.compose(delta), tau, best_sum);
+        if (sum < best_sum) {
+          best_sum = sum;
+          best = delta;
+        }
+      }
+    }
+    result.correction = best;
+  }
+  double score = 1.0;
+  result.associations =
+      associateNearest(det, local, predicted.compose(result.correction), tau, &score);
+  if (!area.isZero() && result.associations.size() >= 3) {
+    const Pose2 refined = refit(det, local, predicted, result.correction, cfg);
+    double refined_score = 1.0;
+    std::vector<Association> refined_assoc =
+        associateNearest(det, local, predicted.compose(refined), tau, &refined_score);
+    if (insideArea(refined, area) && refined_score <= score) {
+      result.correction = refined;
+      result.associations = std::move(refined_assoc);
+      score = refined_score;
+      result.refined = true;
+    }
+  }
+  result.score = score;
+  result.inliers = result.associations.size();
+  if (!area.isZero()) {
+    const Pose2& c = result.correction;
+    result.at_search_bound = (area.x_m > 0.0 && std::abs(c.x) >= 0.95 * area.x_m) ||
+                             (area.y_m > 0.0 && std::abs(c.y) >= 0.95 * area.y_m) ||
+                             (area.yaw_rad > 0.0 && std::abs(c.yaw) >= 0.95 * area.yaw_rad);
+  }
+  return result;
+}
+
+}  // namespace lanegeo::core

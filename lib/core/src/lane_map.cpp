@@ -1,0 +1,89 @@
+#include "lanegeo/core/lane_map.hpp"
+
+#include <cmath>
+#include <nanoflann.hpp>
+#include <stdexcept>
+#include <utility>
+
+#include "lanegeo/core/polyline.hpp"
+
+namespace lanegeo::core {
+
+namespace {
+/// nanoflann dataset adaptor over the DA-LMR point positions (2-D; the k-d tree indexes the
+/// plane only: radius queries are planar, the Δα coordinate is compared afterwards).
+struct PointCloudAdaptor {
+  const std::vector<DalmrPoint>* points = nullptr;
+  std::size_t kdtree_get_point_count() const { return points->size(); }
+  double kdtree_get_pt(std::size_t i, std::size_t dim) const {
+    return dim == 0 ? (*points)[i].position.x() : (*points)[i].position.y();
+  }
+  template <class Box>
+  bool kdtree_get_bbox(Box&) const {
+    return false;
+  }
+};
+using KdTree = nanoflann::KDTreeSingleIndexAdaptor<
+    nanoflann::L2_Simple_Adaptor<double, PointCloudAdaptor>, PointCloudAdaptor, 2, std::uint32_t>;
+}  // namespace
+
+struct LaneMap::Index {
+  PointCloudAdaptor adaptor;
+  std::unique_ptr<KdTree> tree;
+};
+
+LaneMap::~LaneMap() = default;
+
+LaneMap::LaneMap(const std::vector<MapMarking>& markings, const LaneMapConfig& config)
+    : config_(config), index_(std::make_unique<Index>()) {
+  if (!(config.dalmr.resample_step_m > 0.0) || !std::isfinite(config.dalmr.resample_step_m))
+    throw std::invalid_argument("LaneMap: dalmr.resample_step_m must be finite and > 0, got " +
+                                std::to_string(config.dalmr.resample_step_m));
+  if (!(config.dalmr.delta_angle_weight_m_per_rad >= 0.0))
+    throw std::invalid_argument("LaneMap: dalmr.delta_angle_weight_m_per_rad must be >= 0");
+  if (!(config.min_segment_m >= 0.0))
+    throw std::invalid_argument("LaneMap: min_segment_m must be >= 0");
+  if (config.max_points_per_marking < 2)
+    throw std::invalid_argument("LaneMap: max_points_per_marking must be >= 2");
+  for (const MapMarking& m : markings) {
+    const CleanedPolyline clean = cleanPolyline(m.points, config.min_segment_m);
+    if (clean.dropped_non_finite > 0)
+      warnings_.push_back("marking " + std::to_string(m.id) + ": dropped " +
+                          std::to_string(clean.dropped_non_finite) + " non-finite points");
+    if (clean.points.size() < 2) {
+      warnings_.push_back("marking " + std::to_string(m.id) + ": skipped, fewer than 2 usable points");
+      continue;
+    }
+    const auto index = static_cast<std::uint32_t>(markings_.size());
+    std::vector<DalmrPoint> pts =
+        dalmrPoints(clean.points, index, config.dalmr, config.max_points_per_marking);
+    if (pts.size() >= config.max_points_per_marking)
+      warnings_.push_back("marking " + std::to_string(m.id) + ": cut at max_points_per_marking");
+    markings_.push_back({m.id, m.type, points_.size(), pts.size()});
+    points_.insert(points_.end(), pts.begin(), pts.end());
+  }
+  if (points_.size() >= static_cast<std::size_t>(UINT32_MAX))
+    throw std::invalid_argument("LaneMap: more than 2^32 - 1 DA-LMR points");
+  index_->adaptor.points = &points_;
+  index_->tree = std::make_unique<KdTree>(2, index_->adaptor,
+                                          nanoflann::KDTreeSingleIndexAdaptorParams(16));
+  if (!points_.empty()) index_->tree->buildIndex();
+}
+
+std::shared_ptr<const LaneMap> LaneMap::build(const std::vector<MapMarking>& markings,
+                                              const LaneMapConfig& config) {
+  return std::make_shared<const LaneMap>(markings, config);
+}
+
+void LaneMap::radiusQuery(const Eigen::Vector2d& centre, double radius_m,
+                          std::vector<std::uint32_t>& out) const {
+  if (points_.empty() || !(radius_m > 0.0) || !centre.allFinite()) return;
+  std::vector<std::pair<std::uint32_t, double>> hits;
+  nanoflann::RadiusResultSet<double, std::uint32_t> result(radius_m * radius_m, hits);
+  const double query[2] = {centre.x(), centre.y()};
+  index_->tree->findNeighbors(result, query, nanoflann::SearchParams(32, 0.0F, false));
+  out.reserve(out.size() + hits.size());
+  for (const auto& h : hits) out.push_back(h.first);
+}
+
+}  // namespace lanegeo::core

@@ -1,0 +1,86 @@
+#include "lanegeo/core/residuals.hpp"
+
+#include <Eigen/Cholesky>
+#include <algorithm>
+
+namespace lanegeo::core {
+
+PointToLineResidual::PointToLineResidual(const Eigen::Vector2d& detection,
+                                         const Eigen::Vector2d& landmark,
+                                         const Eigen::Vector2d& normal, double sigma_m)
+    : d_(detection), l_(landmark), n_(normal.normalized()), inv_sigma_(1.0 / sigma_m) {}
+
+bool PointToLineResidual::Evaluate(double const* const* parameters, double* residuals,
+                                   double** jacobians) const {
+  const double* x = parameters[0];
+  const double c = std::cos(x[2]), s = std::sin(x[2]);
+  const Eigen::Vector2d rd(c * d_.x() - s * d_.y(), s * d_.x() + c * d_.y());
+  const Eigen::Vector2d e = rd + Eigen::Vector2d(x[0], x[1]) - l_;
+  residuals[0] = inv_sigma_ * n_.dot(e);  // Eq. 1, normal component
+  if (jacobians != nullptr && jacobians[0] != nullptr) {
+    const Eigen::Vector2d drd(-rd.y(), rd.x());  // dR/dθ d
+    jacobians[0][0] = inv_sigma_ * n_.x();
+    jacobians[0][1] = inv_sigma_ * n_.y();
+    jacobians[0][2] = inv_sigma_ * n_.dot(drd);
+  }
+  return true;
+}
+
+PointToPointResidual::PointToPointResidual(const Eigen::Vector2d& detection,
+                                           const Eigen::Vector2d& landmark,
+                                           const Eigen::Matrix2d& covariance_world)
+    : d_(detection), l_(landmark) {
+  // Ω = Σ⁻¹ = LᵀL with L = (chol(Ω))ᵀ upper triangular.
+  const Eigen::Matrix2d info = covariance_world.inverse();
+  sqrt_info_ = info.llt().matrixU();
+}
+
+bool PointToPointResidual::Evaluate(double const* const* parameters, double* residuals,
+                                    double** jacobians) const {
+  const double* x = parameters[0];
+  const double c = std::cos(x[2]), s = std::sin(x[2]);
+  const Eigen::Vector2d rd(c * d_.x() - s * d_.y(), s * d_.x() + c * d_.y());
+  const Eigen::Vector2d e = rd + Eigen::Vector2d(x[0], x[1]) - l_;  // Eq. 1
+  const Eigen::Vector2d r = sqrt_info_ * e;
+  residuals[0] = r.x();
+  residuals[1] = r.y();
+  if (jacobians != nullptr && jacobians[0] != nullptr) {
+    Eigen::Matrix<double, 2, 3> j;
+    j << 1.0, 0.0, -rd.y(), 0.0, 1.0, rd.x();
+    const Eigen::Matrix<double, 2, 3> wj = sqrt_info_ * j;
+    for (int a = 0; a < 2; ++a)
+      for (int b = 0; b < 3; ++b) jacobians[0][a * 3 + b] = wj(a, b);  // row-major
+  }
+  return true;
+}
+
+ceres::CostFunction* OdometryResidual::create(const Eigen::Vector2d& t_ij, double yaw_ij,
+                                              double sigma_t_m, double sigma_yaw_rad) {
+  const double sw_t = 1.0 / sigma_t_m;                        // ω_t = 1 / σ_t²
+  const double sw_r = 1.0 / (std::sqrt(2.0) * sigma_yaw_rad);  // ω_R = 1 / (2 σ_θ²)
+  return new ceres::AutoDiffCostFunction<OdometryResidual, 6, 3, 3>(
+      new OdometryResidual(t_ij, yaw_ij, sw_t, sw_r));
+}
+
+ceres::CostFunction* PosePriorResidual::create(const Eigen::Vector3d& mean,
+                                               const Eigen::Matrix3d& info) {
+  const Eigen::Matrix3d sym = 0.5 * (info + info.transpose());
+  const Eigen::Matrix3d sqrt_info = sym.llt().matrixU();
+  return new ceres::AutoDiffCostFunction<PosePriorResidual, 3, 3>(
+      new PosePriorResidual(mean, sqrt_info));
+}
+
+void DcsLoss::Evaluate(double s, double rho[3]) const {
+  if (s <= phi_) {
+    rho[0] = s;
+    rho[1] = 1.0;
+    rho[2] = 0.0;
+    return;
+  }
+  const double a = phi_ + s;
+  rho[0] = 3.0 * phi_ - 4.0 * phi_ * phi_ / a;
+  rho[1] = 4.0 * phi_ * phi_ / (a * a);  // = (2Φ / (Φ + s))², the DCS scale squared
+  rho[2] = -8.0 * phi_ * phi_ / (a * a * a);
+}
+
+}  // namespace lanegeo::core

@@ -1,0 +1,233 @@
+#include "lanegeo/core/window_graph.hpp"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <ceres/ceres.h>
+#include <cmath>
+#include <memory>
+
+#include "lanegeo/core/gnc_tls.hpp"
+#include "lanegeo/core/residuals.hpp"
+
+namespace lanegeo::core {
+
+namespace {
+
+ceres::CostFunction* landmarkCost(const GraphLandmark& lm, bool point_to_line) {
+  if (point_to_line) {
+    const double var = lm.normal.normalized().dot(lm.covariance * lm.normal.normalized());
+    return new PointToLineResidual(lm.detection, lm.landmark, lm.normal,
+                                   std::sqrt(std::max(var, 1e-8)));
+  }
+  return new PointToPointResidual(lm.detection, lm.landmark, lm.covariance);
+}
+
+ceres::LossFunction* landmarkLoss(GraphLandmark& lm, const WindowGraphConfig& c) {
+  switch (c.robust_loss) {
+    case RobustLoss::Huber: return new ceres::HuberLoss(c.huber_delta_sigma);
+    case RobustLoss::Dcs: return new DcsLoss(c.dcs_phi);
+    case RobustLoss::GncTls: return new WeightedLoss(&lm.gnc_weight);
+    case RobustLoss::None: break;
+  }
+  return nullptr;
+}
+
+/// Squared whitened residual of one landmark at pose x (no loss applied).
+double landmarkResidualSq(const GraphLandmark& lm, bool point_to_line, const double* x) {
+  std::unique_ptr<ceres::CostFunction> cost(landmarkCost(lm, point_to_line));
+  double r[2] = {0.0, 0.0};
+  const double* params[1] = {x};
+  cost->Evaluate(params, r, nullptr);
+  return r[0] * r[0] + (point_to_line ? 0.0 : r[1] * r[1]);
+}
+
+ceres::CostFunction* odometryCost(const Pose2& a, const Pose2& b, const WindowGraphConfig& c) {
+  const Pose2 rel = a.between(b);  // (t̂_ij, R̂_ij) of Eq. 2
+  const double sigma_t = c.odometry_sigma_translation_m +
+                         c.odometry_sigma_translation_per_m * rel.translation().norm();
+  return OdometryResidual::create(rel.translation(), rel.yaw, sigma_t, c.odometry_sigma_yaw_rad);
+}
+
+Eigen::MatrixXd denseJacobian(ceres::Problem& problem, const std::vector<double*>& params,
+                              std::vector<double>* residuals) {
+  ceres::Problem::EvaluateOptions eo;
+  eo.parameter_blocks = params;
+  eo.apply_loss_function = true;
+  ceres::CRSMatrix crs;
+  problem.Evaluate(eo, nullptr, residuals, nullptr, &crs);
+  Eigen::MatrixXd j = Eigen::MatrixXd::Zero(crs.num_rows, crs.num_cols);
+  for (int r = 0; r < crs.num_rows; ++r)
+    for (int k = crs.rows[static_cast<std::size_t>(r)]; k < crs.rows[static_cast<std::size_t>(r) + 1]; ++k)
+      j(r, crs.cols[static_cast<std::size_t>(k)]) = crs.values[static_cast<std::size_t>(k)];
+  return j;
+}
+
+}  // namespace
+
+void WindowGraph::clear() {
+  frames_.clear();
+  newest_covariance_ = Eigen::Matrix3d::Identity();
+}
+
+Pose2 WindowGraph::pose(std::size_t k) const { return fromVector(frames_[k].x); }
+Pose2 WindowGraph::newestPose() const { return frames_.empty() ? Pose2{} : pose(frames_.size() - 1); }
+
+void WindowGraph::addFrame(const Pose2& odometry, const Pose2& initial_estimate,
+                           std::vector<GraphLandmark> landmarks) {
+  Frame f;
+  f.odometry = odometry;
+  f.x = toVector(initial_estimate);
+  f.landmarks = std::move(landmarks);
+  if (frames_.empty()) {
+    // Gauge: the first pose is anchored at its odometry pose with the odometry's global
+    // uncertainty; landmarks take over as soon as they are associated.
+    prior_mean_ = toVector(odometry);
+    prior_info_ = Eigen::Vector3d(1.0 / std::pow(config_.initial_sigma_xy_m, 2),
+                                  1.0 / std::pow(config_.initial_sigma_xy_m, 2),
+                                  1.0 / std::pow(config_.initial_sigma_yaw_rad, 2))
+                      .asDiagonal();
+  } else {
+    // Keep θ continuous with the previous estimate so that differences never wrap.
+    f.x.z() = frames_.back().x.z() + normalizeAngle(f.x.z() - frames_.back().x.z());
+  }
+  frames_.push_back(std::move(f));
+  const std::size_t n = std::max<std::size_t>(config_.window_frames, 2);
+  while (frames_.size() > n) marginalizeOldest();  // bounded: one pass per excess frame
+}
+
+void WindowGraph::marginalizeOldest() {
+  Frame& f1 = frames_[0];
+  Frame& f2 = frames_[1];
+  // The factors that touch x1 only: its prior, its landmarks, the odometry x1 -> x2.
+  Eigen::Vector3d x1 = f1.x, x2 = f2.x;
+  ceres::Problem::Options po;
+  ceres::Problem problem(po);
+  problem.AddResidualBlock(PosePriorResidual::create(prior_mean_, prior_info_), nullptr, x1.data());
+  for (GraphLandmark& lm : f1.landmarks)
+    problem.AddResidualBlock(landmarkCost(lm, config_.point_to_line), landmarkLoss(lm, config_),
+                             x1.data());
+  problem.AddResidualBlock(odometryCost(f1.odometry, f2.odometry, config_), nullptr, x1.data(),
+                           x2.data());
+  std::vector<double> r;
+  const Eigen::MatrixXd j = denseJacobian(problem, {x1.data(), x2.data()}, &r);
+  const Eigen::VectorXd res = Eigen::Map<const Eigen::VectorXd>(r.data(), static_cast<Eigen::Index>(r.size()));
+  const Eigen::MatrixXd h = j.transpose() * j;
+  const Eigen::VectorXd b = j.transpose() * res;
+  const Eigen::Matrix3d h11 = h.topLeftCorner<3, 3>() + 1e-9 * Eigen::Matrix3d::Identity();
+  const Eigen::Matrix3d h12 = h.topRightCorner<3, 3>();
+  const Eigen::Matrix3d h22 = h.bottomRightCorner<3, 3>();
+  const Eigen::Matrix3d h11_inv = h11.inverse();
+  // Schur complement: Λ = H22 - H21 H11⁻¹ H12, b' = b2 - H21 H11⁻¹ b1; the linearised
+  // prior's minimum is x2 - Λ⁻¹ b'.
+  Eigen::Matrix3d lambda = h22 - h12.transpose() * h11_inv * h12;
+  lambda = 0.5 * (lambda + lambda.transpose()) + 1e-9 * Eigen::Matrix3d::Identity();
+  const Eigen::Vector3d b_marg = b.tail<3>() - h12.transpose() * h11_inv * b.head<3>();
+  const Eigen::Vector3d shift = lambda.ldlt().solve(b_marg);
+  if (lambda.allFinite() && shift.allFinite()) {
+    prior_info_ = lambda;
+    prior_mean_ = x2 - shift;
+  } else {  // numerically broken: keep the old information on the new oldest pose
+    prior_mean_ = x2;
+  }
+  frames_.pop_front();
+}
+
+double WindowGraph::solveOnce(int* iterations, bool* usable) {
+  ceres::Problem problem;
+  problem.AddResidualBlock(PosePriorResidual::create(prior_mean_, prior_info_), nullptr,
+                           frames_[0].x.data());
+  for (std::size_t k = 0; k < frames_.size(); ++k) {
+    for (GraphLandmark& lm : frames_[k].landmarks)
+      problem.AddResidualBlock(landmarkCost(lm, config_.point_to_line), landmarkLoss(lm, config_),
+                               frames_[k].x.data());
+    if (k + 1 < frames_.size())
+      problem.AddResidualBlock(odometryCost(frames_[k].odometry, frames_[k + 1].odometry, config_),
+                               nullptr, frames_[k].x.data(), frames_[k + 1].x.data());
+  }
+  ceres::Solver::Options options;
+  options.linear_solver_type = ceres::DENSE_NORMAL_CHOLESKY;
+  options.max_num_iterations = std::max(1, config_.max_iterations);
+  options.max_solver_time_in_seconds = config_.max_solver_time_s;
+  options.num_threads = 1;
+  options.logging_type = ceres::SILENT;
+  options.minimizer_progress_to_stdout = false;
+  ceres::Solver::Summary summary;
+  ceres::Solve(options, &problem, &summary);
+  *iterations += static_cast<int>(summary.iterations.size());
+  *usable = summary.IsSolutionUsable();
+  return summary.final_cost;
+}
+
+GraphSolveSummary WindowGraph::solve() {
+  GraphSolveSummary s;
+  if (frames_.empty()) return s;
+  for (const Frame& f : frames_) s.landmark_residuals += f.landmarks.size();
+  if (config_.robust_loss != RobustLoss::GncTls) {
+    s.final_cost = solveOnce(&s.iterations, &s.usable);
+  } else {
+    for (Frame& f : frames_)
+      for (GraphLandmark& lm : f.landmarks) lm.gnc_weight = 1.0;
+    const double c2 = config_.gnc_noise_bound_sigma * config_.gnc_noise_bound_sigma;
+    s.final_cost = solveOnce(&s.iterations, &s.usable);  // non-robust start (μ → 0 limit)
+    double max_r2 = 0.0;
+    for (const Frame& f : frames_)
+      for (const GraphLandmark& lm : f.landmarks)
+        max_r2 = std::max(max_r2, landmarkResidualSq(lm, config_.point_to_line, f.x.data()));
+    double mu = gncInitialMu(max_r2, c2);
+    for (std::size_t outer = 0; outer < config_.gnc_max_outer_iterations; ++outer) {
+      double undecided = 0.0;  // Σ w (1 - w): 0 when every weight is binary
+      for (Frame& f : frames_)
+        for (GraphLandmark& lm : f.landmarks) {
+          lm.gnc_weight =
+              gncTlsWeight(landmarkResidualSq(lm, config_.point_to_line, f.x.data()), c2, mu);
+          undecided += lm.gnc_weight * (1.0 - lm.gnc_weight);
+        }
+      s.final_cost = solveOnce(&s.iterations, &s.usable);
+      ++s.gnc_outer_iterations;
+      if (!std::isfinite(mu) || undecided < 1e-6) break;
+      mu *= config_.gnc_mu_factor;
+    }
+  }
+  updateCovariance();
+  return s;
+}
+
+void WindowGraph::updateCovariance() {
+  ceres::Problem problem;
+  std::vector<double*> params;
+  for (Frame& f : frames_) {
+    problem.AddParameterBlock(f.x.data(), 3);
+    params.push_back(f.x.data());
+  }
+  problem.AddResidualBlock(PosePriorResidual::create(prior_mean_, prior_info_), nullptr, params[0]);
+  for (std::size_t k = 0; k < frames_.size(); ++k) {
+    for (GraphLandmark& lm : frames_[k].landmarks)
+      problem.AddResidualBlock(landmarkCost(lm, config_.point_to_line), landmarkLoss(lm, config_),
+                               params[k]);
+    if (k + 1 < frames_.size())
+      problem.AddResidualBlock(odometryCost(frames_[k].odometry, frames_[k + 1].odometry, config_),
+                               nullptr, params[k], params[k + 1]);
+  }
+  const Eigen::MatrixXd j = denseJacobian(problem, params, nullptr);
+  const Eigen::MatrixXd h = j.transpose() * j +
+                            1e-12 * Eigen::MatrixXd::Identity(j.cols(), j.cols());
+  const Eigen::MatrixXd cov = h.ldlt().solve(Eigen::MatrixXd::Identity(h.rows(), h.cols()));
+  const Eigen::Matrix3d c = cov.bottomRightCorner<3, 3>();
+  if (c.allFinite()) newest_covariance_ = 0.5 * (c + c.transpose());
+}
+
+void WindowGraph::applyCorrection(const Pose2& correction) {
+  for (Frame& f : frames_) {
+    const Pose2 moved = correction.compose(fromVector(f.x));
+    f.x = Eigen::Vector3d(moved.x, moved.y, f.x.z() + correction.yaw);
+    f.landmarks.clear();
+  }
+  const Pose2 moved = correction.compose(fromVector(prior_mean_));
+  prior_mean_ = Eigen::Vector3d(moved.x, moved.y, prior_mean_.z() + correction.yaw);
+  // The prior's information rotates with its mean: Λ' = T Λ Tᵀ, T = diag(R_c, 1).
+  Eigen::Matrix3d t = Eigen::Matrix3d::Identity();
+  t.topLeftCorner<2, 2>() = correction.rotation();
+  prior_info_ = t * prior_info_ * t.transpose();
+}
+
+}  // namespace lanegeo::core

@@ -3,6 +3,7 @@
 add_library(lanegeo_dds STATIC
   dds/src/participant.cpp
   dds/src/convert.cpp
+  dds/src/topics.cpp
 )
 target_include_directories(lanegeo_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/dds/include
                                               ${PROJECT_SOURCE_DIR}/lib/io/include)

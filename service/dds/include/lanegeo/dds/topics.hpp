@@ -1,0 +1,64 @@
+// The service's DDS interface: ROS 2 names mapped to DDS topics as rmw_fastrtps does, and
+// the QoS of every reader and writer (service side and client side), in one place.
+//
+//   name                 type                                       service  QoS
+//   odometry             nav_msgs/msg/Odometry                      in       BEST_EFFORT, KEEP_LAST 50
+//   lane_markings        lanegeo_msgs/msg/LaneMarkingArray          in       BEST_EFFORT, KEEP_LAST 5
+//   georeferenced_pose   geometry_msgs/msg/PoseWithCovarianceStamped out     RELIABLE, KEEP_LAST 10, VOLATILE
+//   lanegeo/status       lanegeo_msgs/msg/LocalizationStatus        out      BEST_EFFORT, KEEP_LAST 5
+//   /diagnostics         diagnostic_msgs/msg/DiagnosticArray        out      RELIABLE, KEEP_LAST 10
+//   load_map (service)   lanegeo_msgs/srv/LoadMap                   server   RELIABLE, KEEP_LAST 10, VOLATILE
+//
+// A best-effort reader matches both reliable and best-effort writers, so the inputs accept
+// ROS 2 sensor-data publishers and default (reliable) publishers alike.
+#pragma once
+
+#include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
+#include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
+#include <string>
+
+namespace lanegeo::dds {
+
+namespace names {
+inline constexpr const char* kOdometry = "odometry";
+inline constexpr const char* kLaneMarkings = "lane_markings";
+inline constexpr const char* kPose = "georeferenced_pose";
+inline constexpr const char* kStatus = "lanegeo/status";
+inline constexpr const char* kDiagnostics = "/diagnostics";
+inline constexpr const char* kLoadMap = "load_map";
+}  // namespace names
+
+/// Checks a ROS 2 namespace ("", "/", "car7", "/fleet/car7"): tokens of [A-Za-z0-9_],
+/// not starting with a digit, separated by single '/'. Returns it normalised to "" or
+/// "/a/b" (leading slash, no trailing slash); throws std::invalid_argument naming it.
+std::string normaliseNamespace(const std::string& ns);
+
+/// DDS topic of a ROS 2 topic name: "rt" + namespace + "/" + name; an absolute name
+/// ("/diagnostics") ignores the namespace. `ns` as returned by normaliseNamespace().
+std::string topicName(const std::string& ns, const std::string& name);
+/// DDS topics of a ROS 2 service: "rq<ns>/<name>Request" and "rr<ns>/<name>Reply".
+std::string requestTopicName(const std::string& ns, const std::string& service);
+std::string replyTopicName(const std::string& ns, const std::string& service);
+
+enum class Reliability { BestEffort, Reliable };
+
+/// QoS of a reader: reliability, KEEP_LAST depth, VOLATILE, with the realloc memory
+/// policy rmw_fastrtps uses (samples of unbounded sequences of any size).
+eprosima::fastdds::dds::DataReaderQos readerQos(Reliability reliability, int depth);
+/// The same for a writer.
+eprosima::fastdds::dds::DataWriterQos writerQos(Reliability reliability, int depth);
+
+// The service side of the table above.
+inline eprosima::fastdds::dds::DataReaderQos odometryReaderQos(Reliability r = Reliability::BestEffort) {
+  return readerQos(r, 50);
+}
+inline eprosima::fastdds::dds::DataReaderQos laneMarkingsReaderQos(Reliability r = Reliability::BestEffort) {
+  return readerQos(r, 5);
+}
+inline eprosima::fastdds::dds::DataWriterQos poseWriterQos() { return writerQos(Reliability::Reliable, 10); }
+inline eprosima::fastdds::dds::DataWriterQos statusWriterQos() { return writerQos(Reliability::BestEffort, 5); }
+inline eprosima::fastdds::dds::DataWriterQos diagnosticsWriterQos() { return writerQos(Reliability::Reliable, 10); }
+inline eprosima::fastdds::dds::DataReaderQos serviceReaderQos() { return readerQos(Reliability::Reliable, 10); }
+inline eprosima::fastdds::dds::DataWriterQos serviceWriterQos() { return writerQos(Reliability::Reliable, 10); }
+
+}  // namespace lanegeo::dds

@@ -4,6 +4,7 @@ lanegeo_add_gtest(NAME io_unit_tests
     test_projection.cpp
     test_osm_map_loader.cpp
     test_geojson_map_loader.cpp
+    test_map_writer.cpp
   LIBS lanegeo_io
   LABELS unit)
 target_include_directories(io_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

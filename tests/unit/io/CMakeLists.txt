@@ -5,6 +5,8 @@ lanegeo_add_gtest(NAME io_unit_tests
     test_osm_map_loader.cpp
     test_geojson_map_loader.cpp
     test_map_writer.cpp
+    test_dataset_info.cpp
+    test_tum.cpp
   LIBS lanegeo_io
   LABELS unit)
 target_include_directories(io_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -17,7 +17,8 @@ add_library(lanegeo_io
   src/tum.cpp
   src/detection_reader.cpp
   src/detection_writer.cpp
-  src/dataset.cpp)
+  src/dataset.cpp
+  src/localizer_config_yaml.cpp)
 target_include_directories(lanegeo_io
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${GeographicLib_INCLUDE_DIRS})

@@ -45,7 +45,7 @@ bool DetectionReader::next(DetectionFrame& frame) {
   json doc;
   try {
     doc = json::parse(line_);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, or out_of_range for 1e999
     fail("", std::string("invalid JSON (") + e.what() + ")");
   }
   if (!doc.is_object()) fail("", "expected a JSON object");

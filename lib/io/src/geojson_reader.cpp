@@ -34,7 +34,7 @@ class GeoJsonReader {
     json doc;
     try {
       doc = json::parse(in);
-    } catch (const json::parse_error& e) {
+    } catch (const json::exception& e) {  // parse_error, or out_of_range for 1e999
       throw IoError(path_, "JSON", std::string(e.what()) + " (malformed or truncated file)");
     }
     if (!doc.is_object() || doc.value("type", json()) != "FeatureCollection" ||

@@ -55,8 +55,11 @@ std::optional<std::uint64_t> parseId64(std::string_view text) {
 }
 
 void appendShortest(std::string& out, double value) {
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
+  // Fixed notation reads best (stamps, metres); very large or tiny values fall back to the
+  // general form. Either way the text is the shortest that reads back as exactly `value`.
+  char buffer[64];
+  auto result = std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::fixed);
+  if (result.ec != std::errc()) result = std::to_chars(buffer, buffer + sizeof buffer, value);
   out.append(buffer, result.ptr);
 }
 

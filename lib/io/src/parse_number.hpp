@@ -18,7 +18,8 @@ std::optional<std::int64_t> parseInt64(std::string_view text);
 /// uint64 by two's complement, so every id stays distinct.
 std::optional<std::uint64_t> parseId64(std::string_view text);
 
-/// Appends the shortest text that reads back as exactly `value` (std::to_chars).
+/// Appends the shortest text (fixed notation where it fits in 64 characters) that reads
+/// back as exactly `value` (std::to_chars).
 void appendShortest(std::string& out, double value);
 
 }  // namespace lanegeo::io::detail

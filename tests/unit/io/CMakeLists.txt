@@ -7,6 +7,9 @@ lanegeo_add_gtest(NAME io_unit_tests
     test_map_writer.cpp
     test_dataset_info.cpp
     test_tum.cpp
+    test_detection_reader.cpp
+    test_detection_writer.cpp
+    test_dataset.cpp
   LIBS lanegeo_io
   LABELS unit)
 target_include_directories(io_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,0 +1,83 @@
+// The one list of Localizer parameters the YAML loader knows: visit(key, field) for each.
+// Keep it in the order and with the names of the structs in lib/core.
+#pragma once
+
+#include "lanegeo/core/localizer_config.hpp"
+
+namespace lanegeo::io::detail {
+
+template <class Visitor>
+void visitLocalizerFields(core::LocalizerConfig& c, Visitor&& v) {
+  v("map.dalmr.resample_step_m", c.map.dalmr.resample_step_m);
+  v("map.dalmr.delta_angle_weight_m_per_rad", c.map.dalmr.delta_angle_weight_m_per_rad);
+  v("map.min_segment_m", c.map.min_segment_m);
+  v("map.max_points_per_marking", c.map.max_points_per_marking);
+
+  v("self_tuning.enabled", c.self_tuning.enabled);
+  v("self_tuning.s_min_per_m", c.self_tuning.s_min_per_m);
+  v("self_tuning.entropy.entropy_step_m", c.self_tuning.entropy.entropy_step_m);
+
+  v("dcsac.search_x_m", c.dcsac.search_x_m);
+  v("dcsac.search_y_m", c.dcsac.search_y_m);
+  v("dcsac.search_yaw_rad", c.dcsac.search_yaw_rad);
+  v("dcsac.inlier_threshold_m", c.dcsac.inlier_threshold_m);
+  v("dcsac.pair_tolerance_m", c.dcsac.pair_tolerance_m);
+  v("dcsac.min_pair_distance_m", c.dcsac.min_pair_distance_m);
+  v("dcsac.tangent_tolerance_rad", c.dcsac.tangent_tolerance_rad);
+  v("dcsac.max_hypotheses", c.dcsac.max_hypotheses);
+  v("dcsac.map_pairs_per_sample", c.dcsac.map_pairs_per_sample);
+  v("dcsac.max_candidates_per_point", c.dcsac.max_candidates_per_point);
+  v("dcsac.score_points", c.dcsac.score_points);
+  v("dcsac.refit_iterations", c.dcsac.refit_iterations);
+  v("dcsac.time_budget_ms", c.dcsac.time_budget_ms);
+
+  v("covariance.enabled", c.covariance.enabled);
+  v("covariance.window_frames", c.covariance.window_frames);
+  v("covariance.min_samples", c.covariance.min_samples);
+  v("covariance.floor_sigma_xy_m", c.covariance.floor_sigma_xy_m);
+  v("covariance.floor_sigma_yaw_rad", c.covariance.floor_sigma_yaw_rad);
+  v("covariance.initial_sigma_xy_m", c.covariance.initial_sigma_xy_m);
+  v("covariance.initial_sigma_yaw_rad", c.covariance.initial_sigma_yaw_rad);
+  v("covariance.detection_sigma_m", c.covariance.detection_sigma_m);
+  v("covariance.fixed_sigma_m", c.covariance.fixed_sigma_m);
+
+  v("graph.window_frames", c.graph.window_frames);
+  v("graph.odometry_sigma_translation_m", c.graph.odometry_sigma_translation_m);
+  v("graph.odometry_sigma_translation_per_m", c.graph.odometry_sigma_translation_per_m);
+  v("graph.odometry_sigma_yaw_rad", c.graph.odometry_sigma_yaw_rad);
+  v("graph.initial_sigma_xy_m", c.graph.initial_sigma_xy_m);
+  v("graph.initial_sigma_yaw_rad", c.graph.initial_sigma_yaw_rad);
+  v("graph.point_to_line", c.graph.point_to_line);
+  v("graph.max_landmarks_per_frame", c.graph.max_landmarks_per_frame);
+  v("graph.robust_loss", c.graph.robust_loss);
+  v("graph.huber_delta_sigma", c.graph.huber_delta_sigma);
+  v("graph.dcs_phi", c.graph.dcs_phi);
+  v("graph.gnc_noise_bound_sigma", c.graph.gnc_noise_bound_sigma);
+  v("graph.gnc_max_outer_iterations", c.graph.gnc_max_outer_iterations);
+  v("graph.gnc_mu_factor", c.graph.gnc_mu_factor);
+  v("graph.max_iterations", c.graph.max_iterations);
+  v("graph.max_solver_time_s", c.graph.max_solver_time_s);
+
+  v("relocalization.enabled", c.relocalization.enabled);
+  v("relocalization.jump_translation_m", c.relocalization.jump_translation_m);
+  v("relocalization.jump_yaw_rad", c.relocalization.jump_yaw_rad);
+  v("relocalization.min_search_fraction", c.relocalization.min_search_fraction);
+  v("relocalization.min_inlier_ratio", c.relocalization.min_inlier_ratio);
+
+  v("state.min_inliers", c.state.min_inliers);
+  v("state.init_frames", c.state.init_frames);
+  v("state.degrade_after_frames", c.state.degrade_after_frames);
+  v("state.lost_after_frames", c.state.lost_after_frames);
+  v("state.recover_after_frames", c.state.recover_after_frames);
+  v("state.lost_search_scale", c.state.lost_search_scale);
+
+  v("input.max_points_per_polyline", c.input.max_points_per_polyline);
+  v("input.max_points_per_frame", c.input.max_points_per_frame);
+  v("input.max_polylines_per_frame", c.input.max_polylines_per_frame);
+  v("input.max_detection_range_m", c.input.max_detection_range_m);
+  v("input.max_abs_coordinate_m", c.input.max_abs_coordinate_m);
+  v("input.min_segment_m", c.input.min_segment_m);
+  v("input.local_map_max_radius_m", c.input.local_map_max_radius_m);
+}
+
+}  // namespace lanegeo::io::detail

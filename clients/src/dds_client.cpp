@@ -1,0 +1,48 @@
+#include "dds_client.hpp"
+
+#include "lanegeo/dds/convert.hpp"
+#include "lanegeo/dds/topics.hpp"
+
+namespace lanegeo::cli {
+
+void addDdsClientOptions(CLI::App& cmd, DdsClientOptions& o) {
+  cmd.add_option("--namespace", o.ros_namespace, "ROS 2 namespace of the service (default none)");
+  cmd.add_option("--domain", o.domain_id, "DDS domain id (ROS_DOMAIN_ID)")
+      ->check(CLI::Range(0, 232))
+      ->capture_default_str();
+  cmd.add_option("--dds-profile", o.profile_file,
+                 "Fast DDS XML profile (default: the loopback-only profile)");
+}
+
+std::unique_ptr<dds::Participant> makeClientParticipant(const DdsClientOptions& o,
+                                                        const std::string& name) {
+  dds::ParticipantOptions p;
+  p.profile_file = o.profile_file;
+  p.domain_id = o.domain_id;
+  p.name = name;
+  return std::make_unique<dds::Participant>(p);
+}
+
+std::string serviceTopic(const DdsClientOptions& o, const std::string& name) {
+  return dds::topicName(dds::normaliseNamespace(o.ros_namespace), name);
+}
+
+nav_msgs::msg::Odometry toOdometryMsg(const core::StampedPose& pose) {
+  nav_msgs::msg::Odometry msg;
+  msg.header().stamp(dds::toTimeMsg(pose.stamp));
+  msg.header().frame_id("map");
+  msg.child_frame_id("base_link");
+  msg.pose().pose().position().x(pose.pose.x);
+  msg.pose().pose().position().y(pose.pose.y);
+  msg.pose().pose().position().z(0.0);
+  msg.pose().pose().orientation(dds::yawToQuaternion(pose.pose.yaw));
+  return msg;
+}
+
+std::int64_t stampKey(const builtin_interfaces::msg::Time& t) {
+  return static_cast<std::int64_t>(t.sec()) * 1000000000LL + static_cast<std::int64_t>(t.nanosec());
+}
+
+std::int64_t stampKey(double stamp_s) { return stampKey(dds::toTimeMsg(stamp_s)); }
+
+}  // namespace lanegeo::cli

@@ -1,0 +1,43 @@
+// What every DDS client command shares: the --namespace/--domain/--dds-profile options, the
+// participant they give, and the topic names of the service under that namespace.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "lanegeo/core/se2.hpp"
+#include "lanegeo/dds/participant.hpp"
+#include "nav_msgs/msg/Odometry.h"
+
+namespace lanegeo::cli {
+
+struct DdsClientOptions {
+  std::string ros_namespace;   // ROS 2 namespace of the service ("" = none)
+  std::uint32_t domain_id = 0; // DDS domain (ROS_DOMAIN_ID)
+  std::string profile_file;    // Fast DDS XML profile; empty = the loopback profile
+};
+
+/// Registers --namespace, --domain and --dds-profile on `cmd`.
+void addDdsClientOptions(CLI::App& cmd, DdsClientOptions& options);
+
+/// A participant named `name` from the options (throws dds::DdsError).
+std::unique_ptr<dds::Participant> makeClientParticipant(const DdsClientOptions& options,
+                                                        const std::string& name);
+
+/// DDS topic of the service's ROS 2 topic `name` under the options' namespace (throws
+/// std::invalid_argument for a malformed namespace).
+std::string serviceTopic(const DdsClientOptions& options, const std::string& name);
+
+/// nav_msgs/Odometry of a planar prior pose: header (stamp, frame "map"), child frame
+/// "base_link", pose.pose from (x, y, yaw); twist and covariances zero.
+nav_msgs::msg::Odometry toOdometryMsg(const core::StampedPose& pose);
+
+/// Nanoseconds since the epoch of a message stamp: the key that pairs a detection frame
+/// with the pose and status the service publishes for it (same stamp, to the nanosecond).
+std::int64_t stampKey(const builtin_interfaces::msg::Time& t);
+/// The same key of a stamp in seconds, through the conversion the sender uses.
+std::int64_t stampKey(double stamp_s);
+
+}  // namespace lanegeo::cli

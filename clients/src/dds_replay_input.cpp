@@ -1,0 +1,35 @@
+#include "dds_replay_input.hpp"
+
+#include <memory>
+
+#include "lanegeo/io/dataset.hpp"
+#include "lanegeo/io/tum.hpp"
+#include "lanegeo/sim/scenarios.hpp"
+#include "sim_inputs.hpp"
+
+namespace lanegeo::cli {
+
+ReplayInput openReplayInput(const std::string& spec) {
+  ReplayInput input;
+  if (const auto scenario = parseScenarioSpec(spec)) {
+    auto drive = std::make_shared<sim::SimulatedDrive>(
+        sim::simulateScenario(scenario->scenario, scenario->seed));
+    input.name = spec;
+    input.odometry = drive->odometry;
+    auto index = std::make_shared<std::size_t>(0);
+    input.next_frame = [drive, index](io::DetectionFrame& frame) {
+      if (*index >= drive->detections.size()) return false;
+      frame = drive->detections[(*index)++];
+      return true;
+    };
+    return input;
+  }
+  const io::Dataset dataset = io::openDataset(spec);
+  input.name = dataset.info.name;
+  input.odometry = io::readTum(dataset.odometry_path);
+  auto reader = std::make_shared<io::DetectionReader>(io::openDetections(dataset));
+  input.next_frame = [reader](io::DetectionFrame& frame) { return reader->next(frame); };
+  return input;
+}
+
+}  // namespace lanegeo::cli

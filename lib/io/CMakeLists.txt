@@ -6,6 +6,7 @@ add_library(lanegeo_io
   src/projection.cpp
   src/marking_tags.cpp
   src/lane_builder.cpp
+  src/osm_element_scanner.cpp
   src/osm_reader.cpp
   src/geojson_reader.cpp
   src/map_loader.cpp

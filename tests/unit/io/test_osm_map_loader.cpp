@@ -335,12 +335,22 @@ INSTANTIATE_TEST_SUITE_P(
         OsmErrorCase{"Truncated",
                      "<?xml version='1.0'?>\n<osm version='0.6'>\n" + node("1", 0, 0) +
                          "<way id='10'><nd ref='1'/>\n<nd ref",
-                     true, "malformed or truncated file"},
+                     true, ":4: XML: truncated file: unterminated tag"},
+        OsmErrorCase{"TruncatedInsideElement",
+                     "<?xml version='1.0'?>\n<osm version='0.6'>\n" + node("1", 0, 0) +
+                         "<way id='10'><nd ref='1'/>\n<nd ref='1'/>\n",
+                     true, ":4: XML: truncated file: element not closed"},
+        OsmErrorCase{"MismatchedTags",
+                     osm(node("1", 0, 0) + "<node id='2' lat='0' lon='0'>\n<tag k='a' v='b'></node>\n"),
+                     true, ":5: XML: Start-end tags mismatch (malformed file)"},
+        OsmErrorCase{"ContentAfterRoot", osm(node("1", 0, 0)) + "<node id='2'/>\n", true,
+                     ":5: XML: content after </osm>"},
         OsmErrorCase{"TruncatedAfterElement",
                      "<?xml version='1.0'?>\n<osm version='0.6'>\n" + node("1", 0, 0), true,
-                     ":3: XML: Start-end tags mismatch"},
-        OsmErrorCase{"NotOsm", "<?xml version='1.0'?>\n<gpx/>\n", true, "no <osm> root element"},
-        OsmErrorCase{"EmptyFile", "", true, "malformed or truncated file"},
+                     ":4: XML: truncated file: <osm> is not closed"},
+        OsmErrorCase{"NotOsm", "<?xml version='1.0'?>\n<gpx/>\n", true,
+                     ":2: XML: no <osm> root element (the document starts with another element)"},
+        OsmErrorCase{"EmptyFile", "", true, ":1: XML: no <osm> root element (empty or not OSM XML)"},
         OsmErrorCase{"LaneletMemberMissing",
                      osm(node("1", 0, 0) + node("2", 1, 0) + way("10", {"1", "2"}, kLine) +
                          "<relation id='5'><member type='way' ref='10' role='left'/>"

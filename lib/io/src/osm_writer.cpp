@@ -40,9 +40,12 @@ class OsmWriter {
       writeWay(m.id, m.points, tags);
     }
     for (const Lane& lane : map.lanes) {
+      // A bound equal to a marking (either direction: the loader orients bounds) is that
+      // marking's way, as in Lanelet2 maps; anything else is a `virtual` way of its own.
       const auto boundWay = [&](const core::Polyline2& line, bool may_reuse) {
         if (may_reuse) {
-          const auto it = marking_ways.find(line);
+          auto it = marking_ways.find(line);
+          if (it == marking_ways.end()) it = marking_ways.find(core::Polyline2(line.rbegin(), line.rend()));
           if (it != marking_ways.end()) return it->second;
         }
         const std::uint64_t id = next_way_id++;
@@ -63,7 +66,7 @@ class OsmWriter {
     const std::uint64_t id = next_node_id_++;
     const GeoPoint geo = projector_.reverse(xy);
     std::string& t = sink_.text;
-    t += "  <node id='" + std::to_string(id) + "' visible='true' version='1' lat='";
+    t += "  <node id='" + std::to_string(id) + "' lat='";
     appendShortest(t, geo.lat_deg);
     t += "' lon='";
     appendShortest(t, geo.lon_deg);
@@ -85,7 +88,7 @@ class OsmWriter {
     nodes.reserve(line.size());
     for (const Eigen::Vector2d& p : line) nodes.push_back(writeNode(p));
     std::string& t = sink_.text;
-    t += "  <way id='" + std::to_string(id) + "' visible='true' version='1'>\n";
+    t += "  <way id='" + std::to_string(id) + "'>\n";
     for (const std::uint64_t n : nodes) t += "    <nd ref='" + std::to_string(n) + "' />\n";
     for (const auto& [k, v] : tags) t += "    <tag k='" + k + "' v='" + v + "' />\n";
     t += "  </way>\n";
@@ -100,7 +103,7 @@ class OsmWriter {
       successors += std::to_string(s);
     }
     std::string& t = sink_.text;
-    t += "  <relation id='" + std::to_string(lane.id) + "' visible='true' version='1'>\n";
+    t += "  <relation id='" + std::to_string(lane.id) + "'>\n";
     t += "    <member type='way' ref='" + std::to_string(left) + "' role='left' />\n";
     t += "    <member type='way' ref='" + std::to_string(right) + "' role='right' />\n";
     t += "    <member type='way' ref='" + std::to_string(centre) + "' role='centerline' />\n";

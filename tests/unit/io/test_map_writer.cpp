@@ -40,8 +40,9 @@ MapData network() {
   forward.successors = {3, 4};
   Lane two_way;
   two_way.id = 2;
-  // Runs in -x (north of the centre line): bounds that are no markings.
-  two_way.left = {centre_line.back(), centre_line.front()};
+  // Runs in -x, north of the centre line: its left bound is the centre marking reversed, its
+  // right bound (two points only) is no marking.
+  two_way.left = core::Polyline2(centre_line.rbegin(), centre_line.rend());
   two_way.right = {left_edge.back(), left_edge.front()};
   two_way.centre = {(left_edge.back() + centre_line.back()) / 2.0,
                     (left_edge.front() + centre_line.front()) / 2.0};
@@ -129,9 +130,10 @@ TEST(MapWriter, OsmReusesMarkingWaysAsLaneletBounds) {
   writeMap(path, network(), {});
   const std::string text = slurp(path);
   EXPECT_EQ(count(text, "v='line_thin'"), 4U);
-  // Lane 1's bounds are markings; lane 2's two bounds and both centre lines are virtual.
-  EXPECT_EQ(count(text, "v='virtual'"), 4U);
-  EXPECT_EQ(count(text, "ref='1001' role='left'"), 1U);
+  // Lane 1's bounds are markings, so is lane 2's left (the centre line reversed); lane 2's
+  // right (2 points) and both centre lines are virtual ways.
+  EXPECT_EQ(count(text, "v='virtual'"), 3U);
+  EXPECT_EQ(count(text, "ref='1001' role='left'"), 2U);
   EXPECT_EQ(count(text, "ref='9007199254740993' role='right'"), 1U);
   EXPECT_EQ(count(text, "k='local_x'"), count(text, "<node "));
   EXPECT_EQ(count(text, "k='one_way' v='no'"), 1U);

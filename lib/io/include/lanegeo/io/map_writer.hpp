@@ -3,7 +3,8 @@
 //
 // OSM: markings are ways `type=line_thin` with subtype; a lane is a relation
 // `type=lanelet subtype=road` with members left/right (the marking way when the bound
-// equals a marking's points, else a `type=virtual` way) and `centerline`; `one_way=no` when
+// equals a marking's points in either direction, else a `type=virtual` way) and
+// `centerline` (a virtual way); `one_way=no` when
 // bidirectional; successors in the tag `lanegeo:successors` ("12;13").
 // Projection local: nodes carry `local_x`/`local_y` tags (exact, 17 digits) and lat/lon from
 // the origin; utm: lat/lon only.

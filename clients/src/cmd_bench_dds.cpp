@@ -7,6 +7,7 @@
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <unordered_set>
 
 #include "commands.hpp"
@@ -155,14 +156,10 @@ int runBench(const BenchOptions& o) {
 }  // namespace
 
 void addBenchDdsCommand(CLI::App& app) {
-  CLI::App* bench = nullptr;
-  const auto existing = app.get_subcommands([](const CLI::App* a) { return a->get_name() == "bench"; });
-  if (existing.empty()) {
-    bench = app.add_subcommand("bench", "Benchmarks");
-    bench->require_subcommand(1);
-  } else {
-    bench = app.get_subcommand("bench");
-  }
+  // `bench` may already hold other benchmarks' sub-commands.
+  const auto existing = app.get_subcommands([](CLI::App* a) { return a->get_name() == "bench"; });
+  CLI::App* bench = existing.empty() ? app.add_subcommand("bench", "Benchmarks") : existing.front();
+  bench->require_subcommand(1);
   auto o = std::make_shared<BenchOptions>();
   auto* cmd = bench->add_subcommand(
       "dds", "End-to-end latency and sustained rate through a running lanegeo-service");

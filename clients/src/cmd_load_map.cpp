@@ -1,5 +1,7 @@
 // `lanegeo load-map URL`: asks a running lanegeo-service to load a map (its load_map
 // service) and prints the reply. Exit 0 on SUCCESS, 1 on any other result or no reply.
+#include <algorithm>
+#include <cmath>
 #include <iomanip>
 #include <iostream>
 

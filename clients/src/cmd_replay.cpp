@@ -24,6 +24,7 @@ struct ReplayOptions {
   std::string reliability = "best_effort";
   int timeout_ms = 2000;             // per frame (max) / after the last frame (paced)
   int discovery_timeout_ms = 10000;  // for the service to match
+  std::size_t max_frames = 0;        // 0 = the whole drive
   DdsClientOptions dds;
 };
 
@@ -40,6 +41,7 @@ std::vector<core::StampedPose> receivedTrajectory(const SampleInbox<PoseMsg>& in
 ReplaySettings settingsOf(const ReplayOptions& o) {
   ReplaySettings s;
   s.pose_timeout = std::chrono::milliseconds(o.timeout_ms);
+  if (o.max_frames > 0) s.max_frames = o.max_frames;
   if (o.rate == "max") {
     s.closed_loop = true;
     return s;
@@ -120,6 +122,7 @@ void addReplayCommand(CLI::App& app) {
                   "Wait for the service's endpoints to match")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  cmd->add_option("--max-frames", o->max_frames, "Send at most this many frames (0: all)");
   addDdsClientOptions(*cmd, o->dds);
   cmd->callback([o] { throw CliExit{runReplay(*o)}; });
 }

@@ -12,8 +12,20 @@ struct CliExit {
   int code = 0;
 };
 
+// Offline commands (cmd_sim.cpp, cmd_run.cpp, cmd_eval.cpp).
+void addSimCommand(CLI::App& app);
+void addRunCommand(CLI::App& app);
+void addEvalCommand(CLI::App& app);
+
 #ifdef LANEGEO_WITH_DDS
 void addSelftestCommand(CLI::App& app);
+// Clients of a running lanegeo-service (cmd_replay.cpp, cmd_load_map.cpp, cmd_echo.cpp,
+// cmd_status.cpp, cmd_bench_dds.cpp).
+void addReplayCommand(CLI::App& app);
+void addLoadMapCommand(CLI::App& app);
+void addEchoCommand(CLI::App& app);
+void addStatusCommand(CLI::App& app);
+void addBenchDdsCommand(CLI::App& app);
 #endif
 
 }  // namespace lanegeo::cli

@@ -2,6 +2,8 @@
 
 #include <fastdds/rtps/common/WriteParams.h>
 
+#include <algorithm>
+
 #include "lanegeo/dds/topics.hpp"
 #include "lanegeo/dds/wait.hpp"
 #include "lanegeo_msgs/srv/LoadMapPubSubTypes.h"

@@ -1,5 +1,6 @@
 #include "dds_print.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <sstream>

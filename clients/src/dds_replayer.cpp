@@ -1,5 +1,6 @@
 #include "dds_replayer.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <thread>
 #include <unordered_map>

@@ -1,5 +1,6 @@
 #include "dds_service_link.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 #include <thread>
 

@@ -8,8 +8,16 @@ int main(int argc, char** argv) {
   CLI::App app{"lanegeo: lane-marking geo-referencing (offline tools and DDS clients)"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "lanegeo 0.1.0");
+  lanegeo::cli::addSimCommand(app);
+  lanegeo::cli::addRunCommand(app);
+  lanegeo::cli::addEvalCommand(app);
 #ifdef LANEGEO_WITH_DDS
   lanegeo::cli::addSelftestCommand(app);
+  lanegeo::cli::addReplayCommand(app);
+  lanegeo::cli::addLoadMapCommand(app);
+  lanegeo::cli::addEchoCommand(app);
+  lanegeo::cli::addStatusCommand(app);
+  lanegeo::cli::addBenchDdsCommand(app);
 #endif
   try {
     app.parse(argc, argv);

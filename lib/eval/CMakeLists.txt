@@ -10,6 +10,8 @@ add_library(lanegeo_eval
   src/offline_runner.cpp
   src/frame_log.cpp
   src/drive_evaluation.cpp
+  src/drive_plots.cpp
+  src/localizer_step.cpp
 )
 target_include_directories(lanegeo_eval PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(lanegeo_eval

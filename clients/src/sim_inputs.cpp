@@ -1,0 +1,85 @@
+#include "sim_inputs.hpp"
+
+#include <stdexcept>
+
+#include "lanegeo/io/map_loader.hpp"
+#include "lanegeo/sim/drive_simulator.hpp"
+#include "lanegeo/sim/scenarios.hpp"
+
+namespace lanegeo::cli {
+namespace {
+
+io::GeoPoint parseOrigin(const std::string& text) {
+  const auto comma = text.find(',');
+  if (comma == std::string::npos)
+    throw std::invalid_argument("--origin: expected LAT,LON, got '" + text + "'");
+  try {
+    std::size_t used_lat = 0, used_lon = 0;
+    const std::string lat_text = text.substr(0, comma), lon_text = text.substr(comma + 1);
+    const double lat = std::stod(lat_text, &used_lat);
+    const double lon = std::stod(lon_text, &used_lon);
+    if (used_lat != lat_text.size() || used_lon != lon_text.size())
+      throw std::invalid_argument("trailing characters");
+    return {lat, lon};
+  } catch (const std::exception&) {
+    throw std::invalid_argument("--origin: expected LAT,LON in degrees, got '" + text + "'");
+  }
+}
+
+}  // namespace
+
+void addMapDriveOptions(CLI::App& cmd, MapDriveOptions& o) {
+  cmd.add_option("--map", o.map_path, "Drive over this map file (OSM/Lanelet2 or GeoJSON)");
+  cmd.add_option_function<std::string>(
+         "--origin", [&o](const std::string& s) { o.origin = parseOrigin(s); },
+         "UTM origin LAT,LON of the map (default 49.0,8.4)")
+      ->needs("--map");
+  cmd.add_option("--km", o.length_km, "Length of the drive over --map (km)")
+      ->check(CLI::PositiveNumber)
+      ->needs("--map");
+  cmd.add_option("--dashes", o.dashes, "Dash pattern of dashed markings on --map")
+      ->check(CLI::IsMember({"urban", "motorway"}))
+      ->needs("--map");
+  cmd.add_option("--speed-kmh", o.speed_limit_kmh, "Speed limit on every lane of --map")
+      ->check(CLI::PositiveNumber)
+      ->needs("--map");
+}
+
+sim::SimulatedDrive simulateOverMap(const MapDriveOptions& o, std::uint64_t seed) {
+  io::MapLoadOptions load;
+  load.projection = {io::Projection::Type::Utm, o.origin};
+  const io::MapData map = io::loadMap(o.map_path, load);
+  sim::DriveConfig drive;
+  drive.route.length_km = o.length_km;
+  drive.dash_patterns.fallback = (o.dashes == "motorway") ? sim::kMotorwayDashes
+                                                          : sim::kUrbanDashes;
+  drive.speed.default_speed_limit_mps = o.speed_limit_kmh / 3.6;
+  sim::SimulatedDrive out = sim::simulateDrive(map, drive, seed);
+  for (const auto& w : map.warnings) out.warnings.push_back("map: " + w);
+  return out;
+}
+
+std::optional<ScenarioSpec> parseScenarioSpec(const std::string& spec) {
+  const std::string prefix = "sim:";
+  if (spec.rfind(prefix, 0) != 0) return std::nullopt;
+  ScenarioSpec out;
+  out.seed = sim::kDefaultScenarioSeed;
+  const std::string rest = spec.substr(prefix.size());
+  const auto colon = rest.find(':');
+  out.scenario = rest.substr(0, colon);
+  if (colon != std::string::npos) {
+    const std::string seed_text = rest.substr(colon + 1);
+    if (seed_text.empty() || seed_text.find_first_not_of("0123456789") != std::string::npos)
+      throw std::invalid_argument("'" + spec + "': the seed must be a non-negative integer");
+    out.seed = std::stoull(seed_text);
+  }
+  return out;
+}
+
+std::string scenarioList() {
+  std::string s;
+  for (const auto& n : sim::scenarioNames()) s += (s.empty() ? "" : ", ") + n;
+  return s;
+}
+
+}  // namespace lanegeo::cli

@@ -1,0 +1,123 @@
+// Regression test of the method's accuracy (issue 4, "Targets"): every method preset on
+// the named scenarios (fixed seeds) and on drives simulated over the shared real maps.
+// The bounds are the issue's; they are not to be loosened to make a run pass.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <string>
+
+#include "lanegeo/eval/drive_evaluation.hpp"
+#include "lanegeo/eval/localizer_step.hpp"
+#include "lanegeo/eval/results_table.hpp"
+#include "lanegeo/io/map_loader.hpp"
+#include "lanegeo/sim/drive_simulator.hpp"
+#include "lanegeo/sim/scenarios.hpp"
+
+namespace lanegeo {
+namespace {
+
+constexpr const char* kFull = "self_tuning_cov";
+
+struct RegressionCase {
+  std::string name;
+  std::string scenario;       // a named scenario, or empty for a drive over `map_file`
+  std::string map_file;       // in LANEGEO_DATA_DIR
+  io::GeoPoint origin;        // UTM origin of the map (shared/data/README.md)
+  double length_km = 0.0;
+  bool motorway = false;      // 6 m / 12 m dashes, 120 km/h
+  bool straight_roads = true; // the DC-SAC aliasing target applies
+  std::uint64_t seed = sim::kDefaultScenarioSeed;
+};
+
+std::string dataDir() {
+  if (const char* env = std::getenv("LANEGEO_DATA_DIR")) return env;
+  if (const char* src = std::getenv("LANEGEO_SOURCE_DIR"))
+    return std::string(src) + "/../shared/data";
+  return "../shared/data";
+}
+
+sim::SimulatedDrive simulate(const RegressionCase& c) {
+  if (!c.scenario.empty()) return sim::simulateScenario(c.scenario, c.seed);
+  io::MapLoadOptions load;
+  load.projection = {io::Projection::Type::Utm, c.origin};
+  const io::MapData map = io::loadMap(dataDir() + "/" + c.map_file, load);
+  sim::DriveConfig drive;
+  drive.route.length_km = c.length_km;
+  drive.dash_patterns.fallback = c.motorway ? sim::kMotorwayDashes : sim::kUrbanDashes;
+  drive.speed.default_speed_limit_mps = (c.motorway ? 120.0 : 50.0) / 3.6;
+  return sim::simulateDrive(map, drive, c.seed);
+}
+
+class OfflineRegression : public ::testing::TestWithParam<RegressionCase> {};
+
+TEST_P(OfflineRegression, MeetsTheIssueTargets) {
+  const RegressionCase& c = GetParam();
+  if (!c.map_file.empty() && !std::filesystem::exists(dataDir() + "/" + c.map_file))
+    GTEST_SKIP() << "shared map " << dataDir() << "/" << c.map_file
+                 << " not found (set LANEGEO_DATA_DIR)";
+
+  // 1. Drive and evaluation of every preset (2 threads; results do not depend on it).
+  const sim::SimulatedDrive drive = simulate(c);
+  ASSERT_GT(drive.groundtruth.size(), 100U) << "drive too short to judge";
+  eval::DriveInput input;
+  input.name = c.name;
+  input.groundtruth = &drive.groundtruth;
+  input.odometry = &drive.odometry;
+  input.open_frames = [&drive] { return eval::frameSourceOf(drive.detections); };
+  const eval::LocalizerSteps steps(drive.map.markings);
+  const auto methods = eval::methodPresetNames();
+  const eval::DriveEvaluation result = eval::evaluateDrive(input, methods, steps.factory());
+
+  eval::ResultsTable table;
+  table.columns.push_back("odometry");
+  table.columns.insert(table.columns.end(), methods.begin(), methods.end());
+  table.rows.push_back(result.row());
+  std::cout << c.name << ": " << result.length_km << " km, " << drive.groundtruth.size()
+            << " frames, evaluated in " << result.wall_time_s << " s\n"
+            << eval::renderConsole(table);
+
+  const auto errors = [&](const std::string& method) -> const eval::TrajectoryErrors& {
+    for (const auto& m : result.methods)
+      if (m.method == method) return m.errors;
+    throw std::runtime_error("preset " + method + " was not evaluated");
+  };
+  const auto& full = errors(kFull);
+
+  // 2. The full method: ATE ≤ 0.10 m, RPE translation ≤ 0.06 m, over (nearly) all frames.
+  EXPECT_GE(full.coverage, 0.95) << "the full method skipped frames";
+  EXPECT_LE(full.ate_rmse_m, 0.10);
+  EXPECT_LE(full.rpe_translation_mean_m, 0.06);
+
+  // 3. The paper's findings: static DC-SAC jumps on straight roads, NN keeps an offset,
+  //    DCS and GNC (convex relaxation) land between the full method and static DC-SAC.
+  const auto& dcsac = errors("dcsac");
+  if (c.straight_roads)
+    EXPECT_GE(dcsac.rpe_translation_mean_m, 10.0 * full.rpe_translation_mean_m);
+  EXPECT_GE(errors("nn").ate_rmse_m, 5.0 * full.ate_rmse_m);
+  for (const char* between : {"dcs", "gnc"}) {
+    const auto& e = errors(between);
+    EXPECT_GT(e.ate_rmse_m, full.ate_rmse_m) << between;
+    EXPECT_LT(e.ate_rmse_m, dcsac.ate_rmse_m) << between;
+    EXPECT_GT(e.rpe_translation_mean_m, full.rpe_translation_mean_m) << between;
+    EXPECT_LT(e.rpe_translation_mean_m, dcsac.rpe_translation_mean_m) << between;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Drives, OfflineRegression,
+    ::testing::Values(
+        RegressionCase{"town_rural", "town-rural", "", {}, 0.0, false, true},
+        RegressionCase{"urban", "urban", "", {}, 0.0, false, true},
+        RegressionCase{"rural", "rural", "", {}, 0.0, false, true},
+        // Several separate scenes of junctions and a roundabout, a few hundred metres
+        // across: no long straights, so the aliasing target is not applied there.
+        RegressionCase{"karlsruhe", "", "karlsruhe_lanelet2_mapping_example.osm",
+                       {49.0, 8.4}, 2.0, false, false},
+        RegressionCase{"a9_motorway", "", "a9_motorway_commonroad.osm", {48.35, 11.72}, 3.0,
+                       true, true}),
+    [](const ::testing::TestParamInfo<RegressionCase>& info) { return info.param.name; });
+
+}  // namespace
+}  // namespace lanegeo

@@ -23,6 +23,39 @@ void requirePositive(double v, const char* field) {
                                 std::to_string(v));
   }
 }
+// A Gauss-Markov process sampled at knots every `period_s` (period 0: at every query time)
+// and linearly interpolated between knots.
+class KnottedProcess {
+ public:
+  KnottedProcess(double sigma, double tau_s, double period_s) : gm_(sigma, tau_s), period_s_(period_s) {}
+  void start(double t, Rng& rng) {
+    gm_.start(rng);
+    t0_ = t;
+    v0_ = gm_.value();
+    t1_ = t + period_s_;
+    v1_ = period_s_ > 0.0 ? gm_.step(period_s_, rng) : v0_;
+  }
+  double at(double t, Rng& rng) {
+    if (period_s_ <= 0.0) {  // step to t directly
+      v0_ = gm_.step(t - t0_, rng);
+      t0_ = t;
+      return v0_;
+    }
+    for (int k = 0; k < 1000000 && t > t1_; ++k) {  // bounded: one knot per period
+      t0_ = t1_;
+      v0_ = v1_;
+      t1_ += period_s_;
+      v1_ = gm_.step(period_s_, rng);
+    }
+    const double f = std::clamp((t - t0_) / period_s_, 0.0, 1.0);
+    return v0_ + f * (v1_ - v0_);
+  }
+
+ private:
+  GaussMarkovProcess gm_;
+  double period_s_;
+  double t0_ = 0.0, t1_ = 0.0, v0_ = 0.0, v1_ = 0.0;
+};
 }  // namespace
 
 std::vector<core::StampedPose> simulateOdometry(const std::vector<core::StampedPose>& groundtruth,
@@ -34,16 +67,20 @@ std::vector<core::StampedPose> simulateOdometry(const std::vector<core::StampedP
   requirePositive(config.bias_translation_correlation_time_s, "bias_translation_correlation_time_s");
   requirePositive(config.bias_heading_correlation_time_s, "bias_heading_correlation_time_s");
   requirePositive(config.local_correlation_time_s, "local_correlation_time_s");
+  requireNonNegative(config.bias_update_period_s, "bias_update_period_s");
 
-  GaussMarkovProcess bx(config.bias_translation_sigma_m, config.bias_translation_correlation_time_s);
-  GaussMarkovProcess by(config.bias_translation_sigma_m, config.bias_translation_correlation_time_s);
-  GaussMarkovProcess bth(config.bias_heading_sigma_deg * kDegToRad, config.bias_heading_correlation_time_s);
+  const double period = config.bias_update_period_s;
+  KnottedProcess bx(config.bias_translation_sigma_m, config.bias_translation_correlation_time_s, period);
+  KnottedProcess by(config.bias_translation_sigma_m, config.bias_translation_correlation_time_s, period);
+  KnottedProcess bth(config.bias_heading_sigma_deg * kDegToRad, config.bias_heading_correlation_time_s, period);
   std::vector<core::StampedPose> odometry;
   odometry.reserve(groundtruth.size());
   if (groundtruth.empty()) return odometry;
-  bx.start(rng);
-  by.start(rng);
-  bth.start(rng);
+  const double t_first = groundtruth.front().stamp;
+  bx.start(t_first, rng);
+  by.start(t_first, rng);
+  bth.start(t_first, rng);
+  double bias_x = bx.at(t_first, rng), bias_y = by.at(t_first, rng), bias_th = bth.at(t_first, rng);
   Eigen::Vector2d local = Eigen::Vector2d::Zero();  // r_i, world frame
   double local_yaw = 0.0;                           // r_theta,i
   const double sigma_yaw = config.local_heading_noise_deg_per_frame * kDegToRad;
@@ -51,9 +88,9 @@ std::vector<core::StampedPose> simulateOdometry(const std::vector<core::StampedP
     const core::Pose2& gt = groundtruth[i].pose;
     if (i > 0) {
       const double dt = groundtruth[i].stamp - groundtruth[i - 1].stamp;
-      bx.step(dt, rng);
-      by.step(dt, rng);
-      bth.step(dt, rng);
+      bias_x = bx.at(groundtruth[i].stamp, rng);
+      bias_y = by.at(groundtruth[i].stamp, rng);
+      bias_th = bth.at(groundtruth[i].stamp, rng);
       const double leak = std::exp(-std::max(0.0, dt) / config.local_correlation_time_s);
       const double d = (gt.translation() - groundtruth[i - 1].pose.translation()).norm();
       const double sigma_t = config.local_translation_noise_fraction * d;
@@ -63,9 +100,9 @@ std::vector<core::StampedPose> simulateOdometry(const std::vector<core::StampedP
     }
     core::StampedPose out;
     out.stamp = groundtruth[i].stamp;
-    out.pose.x = gt.x + bx.value() + local.x();
-    out.pose.y = gt.y + by.value() + local.y();
-    out.pose.yaw = core::normalizeAngle(gt.yaw + bth.value() + local_yaw);
+    out.pose.x = gt.x + bias_x + local.x();
+    out.pose.y = gt.y + bias_y + local.y();
+    out.pose.yaw = core::normalizeAngle(gt.yaw + bias_th + local_yaw);
     odometry.push_back(out);
   }
   return odometry;

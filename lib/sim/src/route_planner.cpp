@@ -87,10 +87,11 @@ PlannedRoute planRoute(const io::MapData& map, const RouteConfig& config,
       current = choose(t.successors, visits, config.prefer_unvisited, rng);
       continue;
     }
-    // Dead end: turn around onto the nearest lane start nearby (not the lane just driven).
+    // Dead end: turn around onto a lane starting nearby (the least driven; a two-way lane's
+    // own reverse direction counts), never the same traversal again.
     std::vector<std::size_t> near;
     for (std::size_t j : g.startsNear(t.centre.back(), config.turnaround_search_radius_m)) {
-      if (j != current && g.traversals[j].lane_id != t.lane_id) near.push_back(j);
+      if (j != current) near.push_back(j);
     }
     if (near.empty()) {
       route.stopped_early = true;

@@ -111,10 +111,12 @@ Trajectory timeTrajectory(const PlannedRoute& route, const SpeedProfileConfig& c
     const double t = static_cast<double>(k) * dt;
     while (i + 1 < n && t_arrive[i + 1] <= t) ++i;
     double f = 0.0, speed = v[i];
-    if (i + 1 < n && t > t_leave[i]) {
-      const double span = t_arrive[i + 1] - t_leave[i];
-      f = span > 1e-12 ? std::clamp((t - t_leave[i]) / span, 0.0, 1.0) : 1.0;
-      speed = v[i] + f * (v[i + 1] - v[i]);
+    if (i + 1 < n && t > t_leave[i]) {  // constant acceleration over the sample interval
+      const double ds = s_of[i + 1] - s_of[i];
+      const double accel = ds > 1e-12 ? (v[i + 1] * v[i + 1] - v[i] * v[i]) / (2.0 * ds) : 0.0;
+      const double tau = std::min(t - t_leave[i], t_arrive[i + 1] - t_leave[i]);
+      f = ds > 1e-12 ? std::clamp((v[i] * tau + 0.5 * accel * tau * tau) / ds, 0.0, 1.0) : 1.0;
+      speed = std::max(0.0, v[i] + accel * tau);
     }
     const std::size_t j = std::min(i + 1, n - 1);
     const Vec2 p = pts[i] + f * (pts[j] - pts[i]);

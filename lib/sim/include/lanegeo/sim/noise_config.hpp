@@ -17,6 +17,10 @@ struct OdometryNoiseConfig {
   double local_translation_noise_fraction = 0.005;  // sigma per axis / distance of the frame
   double local_heading_noise_deg_per_frame = 0.03;  // sigma of the per-frame heading increment
   double local_correlation_time_s = 90.0;           // leak of the accumulated local error
+  /// 0 (default): the bias processes step at every frame, exactly the first-order process.
+  /// > 0: they are drawn at this period (e.g. a 1 Hz GNSS) and interpolated linearly between,
+  /// which keeps the same sigma and tau at the knots but makes the prior smooth between them.
+  double bias_update_period_s = 0.0;
 };
 
 /// Detections are generated from the TRUE pose, in the vehicle frame (x forward, y left).

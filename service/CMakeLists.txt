@@ -11,3 +11,24 @@ target_link_libraries(lanegeo_dds PUBLIC lanegeo_msgs_idl lanegeo_core fastrtps 
 target_compile_definitions(lanegeo_dds PRIVATE
   LANEGEO_SOURCE_PROFILE="${PROJECT_SOURCE_DIR}/config/fastdds/loopback.xml")
 lanegeo_target_warnings(lanegeo_dds)
+
+# lanegeo_service: the real-time loop (odometry buffer, frame queue, map store, worker,
+# load_map server, diagnostics) around the Localizer, and its DDS node.
+add_library(lanegeo_service STATIC
+  src/service_config.cpp
+  src/odometry_buffer.cpp
+  src/frame_queue.cpp
+  src/map_store.cpp
+  src/service_stats.cpp
+  src/status_report.cpp
+  src/service_node.cpp
+  src/localization_service.cpp
+)
+target_include_directories(lanegeo_service PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(lanegeo_service PUBLIC lanegeo_dds lanegeo_core lanegeo_io lanegeo_eval
+                                      PRIVATE yaml-cpp)
+lanegeo_target_warnings(lanegeo_service)
+
+add_executable(lanegeo-service src/main.cpp)
+target_link_libraries(lanegeo-service PRIVATE lanegeo_service CLI11::CLI11)
+lanegeo_target_warnings(lanegeo-service)

@@ -1,0 +1,55 @@
+// Every parameter of lanegeo-service, from config/lanegeo.yaml (sections `service`, `maps`,
+// `localizer`; the file documents each key with its default and unit).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "lanegeo/core/localizer_config.hpp"
+#include "lanegeo/io/projection.hpp"
+
+namespace lanegeo::service {
+
+struct OdometryConfig {
+  std::size_t buffer_size = 2000;     // odometry samples kept (200 s at 10 Hz)
+  double max_gap_s = 1.0;             // never interpolate across a longer gap (s)
+  double max_extrapolation_s = 0.05;  // hold the newest pose this far past its stamp (s)
+  double wait_ms = 100.0;             // a frame not yet covered by odometry waits this long (ms)
+  double timeout_s = 1.0;             // no odometry for longer: state DEGRADED (s)
+};
+
+struct DetectionsConfig {
+  std::size_t queue_size = 10;  // frames waiting for the worker; the oldest is dropped beyond
+  double timeout_s = 2.0;       // no detections for longer: state DEGRADED (s)
+};
+
+struct MapsConfig {
+  std::vector<std::string> allowed_dirs;  // load_map paths must resolve inside one of these
+  double max_file_mb = 200.0;             // larger map files are refused (MB)
+  io::Projection projection;              // origin used unless a request gives its own
+  bool untagged_ways_as_unknown = false;  // OSM ways without tags count as markings
+  std::string startup;                    // map loaded at start-up ("" = none)
+};
+
+struct ServiceConfig {
+  std::string ns;                // ROS 2 namespace ("" = none)
+  std::uint32_t domain_id = 0;   // DDS domain (ROS_DOMAIN_ID)
+  std::string dds_profile;       // Fast DDS XML profile ("" = the loopback profile)
+  std::string frame_id = "map";  // frame_id of the published poses
+  bool reliable_inputs = false;  // input readers RELIABLE (false: BEST_EFFORT, matches both)
+  std::uint64_t seed = 1;        // seed of the Localizer's random engine
+  double reply_wait_ms = 1000.0; // wait for a client's reply reader before replying (ms)
+  double diagnostics_period_s = 1.0;  // /diagnostics publication period (s)
+  OdometryConfig odometry;
+  DetectionsConfig detections;
+  MapsConfig maps;
+  core::LocalizerConfig localizer;
+};
+
+/// Reads and validates a service config. Relative paths (maps.allowed_dirs, maps.startup,
+/// service.dds_profile) are relative to the file's directory. Unknown keys and bad values
+/// throw io::IoError naming the file, the dotted key and the line.
+ServiceConfig loadServiceConfig(const std::string& path);
+
+}  // namespace lanegeo::service

@@ -1,0 +1,63 @@
+// Counters of what the service received, processed and dropped (by reason), and the
+// per-frame latency over the last minute. Written by listeners and the worker (atomics),
+// read by the diagnostics publisher.
+#pragma once
+
+#include <array>
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <deque>
+#include <mutex>
+
+namespace lanegeo::service {
+
+/// Why a detection frame produced no pose.
+enum class DropReason : std::size_t {
+  QueueOverflow,       // the worker fell behind; the oldest queued frame was dropped
+  NoOdometry,          // no odometry received yet
+  OdometryNotCovered,  // odometry never reached the frame's stamp within odometry.wait_ms
+  OdometryTooOld,      // the frame is older than the odometry kept
+  OdometryGap,         // the bracketing odometry poses are too far apart
+  InvalidStamp,        // NaN/Inf stamp (reported by the Localizer)
+  OutOfOrder,          // stamp not after the previous frame's
+  InvalidPrior,        // NaN/Inf or absurd prior pose
+  InternalError,       // the method failed on this frame (state reset)
+  kCount
+};
+
+const char* toString(DropReason reason);
+
+struct LatencySummary {
+  std::size_t samples = 0;
+  double p50_ms = 0.0;
+  double p99_ms = 0.0;
+  double max_ms = 0.0;
+};
+
+class ServiceStats {
+ public:
+  std::atomic<std::uint64_t> frames_received{0};
+  std::atomic<std::uint64_t> frames_processed{0};
+  std::atomic<std::uint64_t> odometry_received{0};
+  std::atomic<std::uint64_t> odometry_rejected_nonfinite{0};
+  std::atomic<std::uint64_t> odometry_rejected_out_of_order{0};
+  std::atomic<std::uint64_t> map_requests{0};
+  std::atomic<std::uint64_t> map_requests_failed{0};
+
+  void drop(DropReason reason) { dropped_[static_cast<std::size_t>(reason)]++; }
+  std::uint64_t dropped(DropReason reason) const { return dropped_[static_cast<std::size_t>(reason)]; }
+  std::uint64_t droppedTotal() const;
+
+  /// Records one frame's latency (receipt to publication).
+  void recordLatency(double ms);
+  /// Percentiles over the last `window` (default one minute).
+  LatencySummary latency(std::chrono::seconds window = std::chrono::seconds(60)) const;
+
+ private:
+  std::array<std::atomic<std::uint64_t>, static_cast<std::size_t>(DropReason::kCount)> dropped_{};
+  mutable std::mutex mutex_;
+  std::deque<std::pair<std::chrono::steady_clock::time_point, double>> latencies_;
+};
+
+}  // namespace lanegeo::service

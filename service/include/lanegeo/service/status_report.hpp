@@ -1,0 +1,55 @@
+// Builds the status and diagnostics messages from the Localizer's estimates and the
+// service's counters. Pure functions: no DDS entities, no threads.
+#pragma once
+
+#include <string>
+
+#include "diagnostic_msgs/msg/DiagnosticArray.h"
+#include "lanegeo/core/estimate.hpp"
+#include "lanegeo/service/map_store.hpp"
+#include "lanegeo/service/service_stats.hpp"
+#include "lanegeo_msgs/msg/LocalizationStatus.h"
+
+namespace lanegeo::service {
+
+/// The per-frame status of a processed frame.
+lanegeo_msgs::msg::LocalizationStatus statusFromEstimate(const core::Estimate& e,
+                                                         std::uint64_t frames_dropped);
+
+/// A status without an estimate (a dropped frame, or the periodic one when idle).
+lanegeo_msgs::msg::LocalizationStatus statusOnly(double stamp, core::TrackingState state,
+                                                 const std::string& reason,
+                                                 std::uint64_t frames_dropped);
+
+struct ServiceHealth {
+  core::TrackingState state = core::TrackingState::Initializing;
+  std::string reason;
+};
+
+/// The service-level state: no map -> INITIALIZING ("no map loaded"); no odometry or no
+/// detections for longer than their timeouts -> DEGRADED naming which and for how long;
+/// otherwise the Localizer's last state and reason.
+ServiceHealth serviceHealth(bool has_map, double since_odometry_s, double odometry_timeout_s,
+                            double since_detections_s, double detections_timeout_s,
+                            core::TrackingState localizer_state, const std::string& localizer_reason);
+
+struct DiagnosticsInput {
+  double stamp = 0.0;  // s
+  std::string hardware_id;
+  ServiceHealth health;
+  const ServiceStats* stats = nullptr;
+  std::shared_ptr<const LoadedMap> map;
+  std::size_t queue_depth = 0;
+  std::size_t odometry_buffered = 0;
+};
+
+/// One DiagnosticStatus "lanegeo: localization" with level OK (TRACKING), WARN
+/// (INITIALIZING, DEGRADED) or ERROR (LOST), and the counters as key-values: state,
+/// reason, frames_received, frames_processed, frames_dropped, dropped_<reason> for every
+/// reason, odometry_received, odometry_rejected_nonfinite, odometry_rejected_out_of_order,
+/// latency_p50_ms, latency_p99_ms, latency_max_ms (last 60 s), queue_depth,
+/// odometry_buffered, map_path, map_markings, map_length_m, map_requests,
+/// map_requests_failed.
+diagnostic_msgs::msg::DiagnosticArray diagnosticsMessage(const DiagnosticsInput& in);
+
+}  // namespace lanegeo::service

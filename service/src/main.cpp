@@ -1,0 +1,78 @@
+// lanegeo-service: the long-running localization participant.
+//   lanegeo-service --config config/lanegeo.yaml [--namespace NS] [--domain N] [--dds-profile FILE]
+// Exit codes: 0 clean shutdown (SIGINT/SIGTERM), 2 bad command line or configuration,
+// 1 start-up failure (DDS, start-up map).
+#include <CLI/CLI.hpp>
+#include <csignal>
+#include <iostream>
+#include <pthread.h>
+
+#include "lanegeo/dds/participant.hpp"
+#include "lanegeo/dds/topics.hpp"
+#include "lanegeo/io/io_error.hpp"
+#include "lanegeo/service/localization_service.hpp"
+
+namespace {
+
+/// Blocks SIGINT and SIGTERM in this thread and every thread started after it, so that
+/// only sigwait() in main sees them: no work in a signal handler.
+sigset_t blockShutdownSignals() {
+  sigset_t set;
+  sigemptyset(&set);
+  sigaddset(&set, SIGINT);
+  sigaddset(&set, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &set, nullptr);
+  return set;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const sigset_t signals = blockShutdownSignals();
+  CLI::App app{"lanegeo-service: lane-marking geo-referencing over DDS (ROS 2 names and types)"};
+  std::string config_path;
+  std::string ns;
+  std::string profile;
+  long domain = -1;
+  app.add_option("--config", config_path, "service configuration (YAML)")->required();
+  app.add_option("--namespace", ns, "ROS 2 namespace (overrides service.namespace)");
+  app.add_option("--domain", domain, "DDS domain id (overrides service.domain_id)")->check(CLI::Range(0, 232));
+  app.add_option("--dds-profile", profile, "Fast DDS XML profile (overrides service.dds_profile)");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+
+  lanegeo::service::ServiceConfig config;
+  try {
+    config = lanegeo::service::loadServiceConfig(config_path);
+    if (app.count("--namespace") > 0) config.ns = ns;
+    config.ns = lanegeo::dds::normaliseNamespace(config.ns);
+    if (domain >= 0) config.domain_id = static_cast<std::uint32_t>(domain);
+    if (!profile.empty()) config.dds_profile = profile;
+  } catch (const std::exception& e) {
+    std::cerr << "lanegeo-service: configuration error: " << e.what() << "\n";
+    return 2;
+  }
+
+  try {
+    lanegeo::service::LocalizationService service(config);
+    service.start();
+    std::cerr << "lanegeo-service: running (domain " << config.domain_id << ", namespace '"
+              << config.ns << "', profile " << service.profilePath() << ")\n"
+              << "lanegeo-service: map: " << service.mapSummary() << "\n";
+    int received = 0;
+    sigwait(&signals, &received);
+    std::cerr << "lanegeo-service: " << (received == SIGINT ? "SIGINT" : "SIGTERM")
+              << ": draining and shutting down\n";
+    service.stop();
+    const auto& s = service.stats();
+    std::cerr << "lanegeo-service: frames received " << s.frames_received << ", processed "
+              << s.frames_processed << ", dropped " << s.droppedTotal() << "\n";
+  } catch (const std::exception& e) {
+    std::cerr << "lanegeo-service: error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,165 @@
+#include "lanegeo/service/service_config.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <filesystem>
+#include <functional>
+#include <map>
+
+#include "lanegeo/dds/topics.hpp"
+#include "lanegeo/io/io_error.hpp"
+#include "lanegeo/io/localizer_config_yaml.hpp"
+
+namespace lanegeo::service {
+
+namespace {
+
+namespace fs = std::filesystem;
+using io::IoError;
+
+std::size_t lineOf(const YAML::Node& n) { return static_cast<std::size_t>(n.Mark().line) + 1; }
+
+/// Reads the keys of one map section; every key must be handled, or it is an error.
+class Section {
+ public:
+  Section(const YAML::Node& node, std::string name, std::string file)
+      : node_(node), name_(std::move(name)), file_(std::move(file)) {
+    if (node_ && !node_.IsNull() && !node_.IsMap()) fail(node_, "", "expected a map");
+  }
+  template <class T>
+  void get(const std::string& key, T& out, std::function<std::string(const T&)> check = {}) {
+    seen_.emplace(key, true);
+    if (!node_ || !node_.IsMap() || !node_[key]) return;
+    const YAML::Node v = node_[key];
+    try {
+      out = v.as<T>();
+    } catch (const YAML::Exception&) {
+      fail(v, key, "bad value '" + (v.IsScalar() ? v.Scalar() : std::string("<non-scalar>")) + "'");
+    }
+    if constexpr (std::is_floating_point_v<T>) {
+      if (!std::isfinite(out)) fail(v, key, "expected a finite number");
+    }
+    if (check) {
+      if (const std::string why = check(out); !why.empty()) fail(v, key, why);
+    }
+  }
+  Section sub(const std::string& key) {
+    seen_.emplace(key, true);
+    return Section(node_ && node_.IsMap() ? node_[key] : YAML::Node(), name_ + "." + key, file_);
+  }
+  /// Rejects any key that no get()/sub() asked for.
+  void finish() const {
+    if (!node_ || !node_.IsMap()) return;
+    for (const auto& kv : node_) {
+      if (seen_.count(kv.first.Scalar()) == 0) fail(kv.first, kv.first.Scalar(), "unknown parameter");
+    }
+  }
+  [[noreturn]] void fail(const YAML::Node& at, const std::string& key, const std::string& why) const {
+    throw IoError(file_, lineOf(at), key.empty() ? name_ : name_ + "." + key, why);
+  }
+
+ private:
+  YAML::Node node_;
+  std::string name_;
+  std::string file_;
+  std::map<std::string, bool> seen_;
+};
+
+std::string positive(const double& v) { return v > 0.0 ? "" : "must be > 0"; }
+std::string nonNegative(const double& v) { return v >= 0.0 ? "" : "must be >= 0"; }
+std::string atLeastOne(const std::size_t& v) { return v >= 1 ? "" : "must be >= 1"; }
+
+std::string resolve(const fs::path& base, const std::string& p) {
+  if (p.empty()) return p;
+  const fs::path path(p);
+  return path.is_absolute() ? path.string() : (base / path).lexically_normal().string();
+}
+
+void readService(Section s, ServiceConfig& c) {
+  s.get<std::string>("namespace", c.ns, [](const std::string& ns) {
+    try {
+      dds::normaliseNamespace(ns);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  });
+  s.get<std::uint32_t>("domain_id", c.domain_id,
+                       [](const std::uint32_t& d) { return d <= 232 ? "" : "must be 0..232"; });
+  s.get<std::string>("dds_profile", c.dds_profile);
+  s.get<std::string>("frame_id", c.frame_id,
+                     [](const std::string& f) { return f.empty() ? "must not be empty" : ""; });
+  std::string reliability = c.reliable_inputs ? "reliable" : "best_effort";
+  s.get<std::string>("input_reliability", reliability, [](const std::string& r) {
+    return r == "reliable" || r == "best_effort" ? "" : "expected best_effort or reliable";
+  });
+  c.reliable_inputs = reliability == "reliable";
+  s.get<std::uint64_t>("seed", c.seed);
+  s.get<double>("reply_wait_ms", c.reply_wait_ms, nonNegative);
+  s.get<double>("diagnostics_period_s", c.diagnostics_period_s, positive);
+  Section o = s.sub("odometry");
+  o.get<std::size_t>("buffer_size", c.odometry.buffer_size, atLeastOne);
+  o.get<double>("max_gap_s", c.odometry.max_gap_s, positive);
+  o.get<double>("max_extrapolation_s", c.odometry.max_extrapolation_s, nonNegative);
+  o.get<double>("wait_ms", c.odometry.wait_ms, nonNegative);
+  o.get<double>("timeout_s", c.odometry.timeout_s, positive);
+  o.finish();
+  Section d = s.sub("detections");
+  d.get<std::size_t>("queue_size", c.detections.queue_size, atLeastOne);
+  d.get<double>("timeout_s", c.detections.timeout_s, positive);
+  d.finish();
+  s.finish();
+}
+
+void readMaps(Section s, MapsConfig& m) {
+  s.get<std::vector<std::string>>("allowed_dirs", m.allowed_dirs);
+  s.get<double>("max_file_mb", m.max_file_mb, positive);
+  s.get<bool>("untagged_ways_as_unknown", m.untagged_ways_as_unknown);
+  s.get<std::string>("startup", m.startup);
+  Section p = s.sub("projection");
+  std::string type = io::projectionTypeName(m.projection.type);
+  p.get<std::string>("type", type, [](const std::string& t) {
+    return t == "utm" || t == "local" ? "" : "expected utm or local";
+  });
+  m.projection.type = type == "utm" ? io::Projection::Type::Utm : io::Projection::Type::Local;
+  Section o = p.sub("origin");
+  o.get<double>("lat", m.projection.origin.lat_deg,
+                [](const double& v) { return std::abs(v) <= 84.0 ? "" : "must be in [-84, 84]"; });
+  o.get<double>("lon", m.projection.origin.lon_deg,
+                [](const double& v) { return std::abs(v) <= 180.0 ? "" : "must be in [-180, 180]"; });
+  o.finish();
+  p.finish();
+  s.finish();
+}
+
+}  // namespace
+
+ServiceConfig loadServiceConfig(const std::string& path) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    throw IoError(path, "", "cannot read the file");
+  } catch (const YAML::ParserException& e) {
+    throw IoError(path, static_cast<std::size_t>(e.mark.line) + 1, "", e.msg);
+  }
+  if (!root.IsMap()) throw IoError(path, "", "expected a YAML map at the top level");
+  for (const auto& kv : root) {
+    const std::string& k = kv.first.Scalar();
+    if (k != "service" && k != "maps" && k != "localizer") {
+      throw IoError(path, lineOf(kv.first), k, "unknown section (expected service, maps, localizer)");
+    }
+  }
+  ServiceConfig c;
+  readService(Section(root["service"], "service", path), c);
+  readMaps(Section(root["maps"], "maps", path), c.maps);
+  c.localizer = io::localizerConfigFromYaml(root["localizer"], path);
+  const fs::path base = fs::absolute(fs::path(path)).parent_path();
+  for (auto& d : c.maps.allowed_dirs) d = resolve(base, d);
+  c.maps.startup = resolve(base, c.maps.startup);
+  c.dds_profile = resolve(base, c.dds_profile);
+  return c;
+}
+
+}  // namespace lanegeo::service

@@ -1,0 +1,115 @@
+#include "lanegeo/service/status_report.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "lanegeo/dds/convert.hpp"
+
+namespace lanegeo::service {
+
+namespace {
+
+std::string number(double v, int decimals) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  return buf;
+}
+
+void setStamp(std_msgs::msg::Header& h, double stamp) {
+  h.stamp(dds::toTimeMsg(std::isfinite(stamp) ? stamp : 0.0));
+}
+
+}  // namespace
+
+lanegeo_msgs::msg::LocalizationStatus statusFromEstimate(const core::Estimate& e,
+                                                         std::uint64_t frames_dropped) {
+  auto s = statusOnly(e.stamp, e.state, e.reason, frames_dropped);
+  s.pseudo_entropy(e.pseudo_entropy_per_m);
+  s.search_x_m(e.search_area.x_m);
+  s.search_y_m(e.search_area.y_m);
+  s.search_yaw_rad(e.search_area.yaw_rad);
+  s.detection_points(static_cast<std::uint32_t>(e.counts.detection_points));
+  s.map_points(static_cast<std::uint32_t>(e.counts.local_map_points));
+  s.inliers(static_cast<std::uint32_t>(e.counts.inliers));
+  s.correction_x_m(e.correction.x);
+  s.correction_y_m(e.correction.y);
+  s.correction_yaw_rad(e.correction.yaw);
+  s.processing_time_ms(e.timings.total_ms);
+  return s;
+}
+
+lanegeo_msgs::msg::LocalizationStatus statusOnly(double stamp, core::TrackingState state,
+                                                 const std::string& reason,
+                                                 std::uint64_t frames_dropped) {
+  lanegeo_msgs::msg::LocalizationStatus s;
+  setStamp(s.header(), stamp);
+  s.header().frame_id("base_link");
+  s.state(static_cast<std::uint8_t>(state));
+  s.reason(reason);
+  s.frames_dropped(frames_dropped);
+  return s;
+}
+
+ServiceHealth serviceHealth(bool has_map, double since_odometry_s, double odometry_timeout_s,
+                            double since_detections_s, double detections_timeout_s,
+                            core::TrackingState localizer_state, const std::string& localizer_reason) {
+  if (!has_map) return {core::TrackingState::Initializing, "no map loaded"};
+  if (since_odometry_s > odometry_timeout_s) {
+    return {core::TrackingState::Degraded, "no odometry for " + number(since_odometry_s, 1) + " s"};
+  }
+  if (since_detections_s > detections_timeout_s) {
+    return {core::TrackingState::Degraded,
+            "no detections for " + number(since_detections_s, 1) + " s"};
+  }
+  return {localizer_state, localizer_reason};
+}
+
+diagnostic_msgs::msg::DiagnosticArray diagnosticsMessage(const DiagnosticsInput& in) {
+  diagnostic_msgs::msg::DiagnosticStatus st;
+  st.name("lanegeo: localization");
+  st.hardware_id(in.hardware_id);
+  switch (in.health.state) {
+    case core::TrackingState::Tracking: st.level(0); break;
+    case core::TrackingState::Lost: st.level(2); break;
+    default: st.level(1); break;
+  }
+  st.message(std::string(core::toString(in.health.state)) +
+             (in.health.reason.empty() ? "" : ": " + in.health.reason));
+  auto add = [&st](const std::string& key, const std::string& value) {
+    diagnostic_msgs::msg::KeyValue kv;
+    kv.key(key);
+    kv.value(value);
+    st.values().push_back(kv);
+  };
+  add("state", core::toString(in.health.state));
+  add("reason", in.health.reason);
+  const ServiceStats& s = *in.stats;
+  add("frames_received", std::to_string(s.frames_received.load()));
+  add("frames_processed", std::to_string(s.frames_processed.load()));
+  add("frames_dropped", std::to_string(s.droppedTotal()));
+  for (std::size_t r = 0; r < static_cast<std::size_t>(DropReason::kCount); ++r) {
+    const auto reason = static_cast<DropReason>(r);
+    add(std::string("dropped_") + toString(reason), std::to_string(s.dropped(reason)));
+  }
+  add("odometry_received", std::to_string(s.odometry_received.load()));
+  add("odometry_rejected_nonfinite", std::to_string(s.odometry_rejected_nonfinite.load()));
+  add("odometry_rejected_out_of_order", std::to_string(s.odometry_rejected_out_of_order.load()));
+  const LatencySummary lat = s.latency();
+  add("latency_p50_ms", number(lat.p50_ms, 3));
+  add("latency_p99_ms", number(lat.p99_ms, 3));
+  add("latency_max_ms", number(lat.max_ms, 3));
+  add("latency_samples", std::to_string(lat.samples));
+  add("queue_depth", std::to_string(in.queue_depth));
+  add("odometry_buffered", std::to_string(in.odometry_buffered));
+  add("map_path", in.map ? in.map->path : "");
+  add("map_markings", std::to_string(in.map ? in.map->markings : 0));
+  add("map_length_m", number(in.map ? in.map->length_m : 0.0, 1));
+  add("map_requests", std::to_string(s.map_requests.load()));
+  add("map_requests_failed", std::to_string(s.map_requests_failed.load()));
+  diagnostic_msgs::msg::DiagnosticArray out;
+  setStamp(out.header(), in.stamp);
+  out.status().push_back(st);
+  return out;
+}
+
+}  // namespace lanegeo::service

@@ -1,0 +1,80 @@
+// Service configuration: defaults, overrides, relative paths, errors naming key and line.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "lanegeo/io/io_error.hpp"
+#include "lanegeo/service/service_config.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+class ServiceConfigTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("lanegeo_service_config_" + std::to_string(getpid()));
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string write(const std::string& text) {
+    const auto p = dir_ / "service.yaml";
+    std::ofstream(p) << text;
+    return p.string();
+  }
+  std::string errorOf(const std::string& text) {
+    try {
+      lanegeo::service::loadServiceConfig(write(text));
+    } catch (const lanegeo::io::IoError& e) {
+      return e.what();
+    }
+    return "no error";
+  }
+  fs::path dir_;
+};
+
+TEST_F(ServiceConfigTest, SectionsOverrideDefaultsAndRelativePathsFollowTheFile) {
+  const auto c = lanegeo::service::loadServiceConfig(write(
+      "service:\n  namespace: car7\n  domain_id: 42\n  odometry: {wait_ms: 20}\n"
+      "maps:\n  allowed_dirs: [maps, /srv/maps]\n  startup: maps/town.osm\n"
+      "  projection: {type: local, origin: {lat: 48.35, lon: 11.72}}\n"
+      "localizer:\n  preset: nn\n"));
+  EXPECT_EQ(c.ns, "car7");
+  EXPECT_EQ(c.domain_id, 42U);
+  EXPECT_EQ(c.odometry.wait_ms, 20.0);
+  EXPECT_EQ(c.odometry.max_gap_s, 1.0);  // default kept
+  ASSERT_EQ(c.maps.allowed_dirs.size(), 2U);
+  EXPECT_EQ(c.maps.allowed_dirs[0], (dir_ / "maps").string());
+  EXPECT_EQ(c.maps.allowed_dirs[1], "/srv/maps");
+  EXPECT_EQ(c.maps.startup, (dir_ / "maps" / "town.osm").string());
+  EXPECT_EQ(c.maps.projection.type, lanegeo::io::Projection::Type::Local);
+  EXPECT_EQ(c.maps.projection.origin.lat_deg, 48.35);
+  EXPECT_EQ(c.localizer.preset, "nn");
+}
+
+TEST_F(ServiceConfigTest, ErrorsNameTheKeyAndTheLine) {
+  std::string e = errorOf("service:\n  domian_id: 3\n");
+  EXPECT_NE(e.find("service.yaml:2"), std::string::npos) << e;
+  EXPECT_NE(e.find("service.domian_id"), std::string::npos) << e;
+  e = errorOf("service:\n  odometry:\n    wait_ms: -1\n");
+  EXPECT_NE(e.find("service.odometry.wait_ms"), std::string::npos) << e;
+  EXPECT_NE(e.find("must be >= 0"), std::string::npos) << e;
+  e = errorOf("service: {namespace: 'car-7'}\n");
+  EXPECT_NE(e.find("service.namespace"), std::string::npos) << e;
+  e = errorOf("maps: {projection: {type: mercator}}\n");
+  EXPECT_NE(e.find("maps.projection.type"), std::string::npos) << e;
+  e = errorOf("mpas: {}\n");
+  EXPECT_NE(e.find("unknown section"), std::string::npos) << e;
+  e = errorOf("localizer: {dcsac: {search_x_m: fast}}\n");
+  EXPECT_NE(e.find("localizer.dcsac.search_x_m"), std::string::npos) << e;
+  e = errorOf("service: {domain_id: 300}\n");
+  EXPECT_NE(e.find("0..232"), std::string::npos) << e;
+}
+
+TEST_F(ServiceConfigTest, MissingFileIsAnError) {
+  EXPECT_THROW(lanegeo::service::loadServiceConfig((dir_ / "none.yaml").string()), lanegeo::io::IoError);
+}
+
+}  // namespace

@@ -16,15 +16,15 @@ add_library(lanegeo_sim
   src/drive_simulator.cpp
   src/scenarios.cpp
 )
-target_include_directories(lanegeo_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
-                                       PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-# lanegeo_io's map and detection types are header-only structs; link the target if it exists.
-target_link_libraries(lanegeo_sim PUBLIC lanegeo_core)
-if(TARGET lanegeo_io)
-  target_link_libraries(lanegeo_sim PUBLIC lanegeo_io)
-else()
-  target_include_directories(lanegeo_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../io/include)
-endif()
+# The simulator is the judge of the method: it uses only the shared header-only types of
+# lib/core (Pose2, MapMarking, ...) and lib/io (MapData, Lane, DetectionFrame) and deliberately
+# does not link the compiled method (lanegeo_core's sources) or the file readers.
+target_include_directories(lanegeo_sim
+  PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+         ${CMAKE_CURRENT_SOURCE_DIR}/../core/include
+         ${CMAKE_CURRENT_SOURCE_DIR}/../io/include
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(lanegeo_sim PUBLIC Eigen3::Eigen)
 lanegeo_target_warnings(lanegeo_sim)
 
 if(LANEGEO_BUILD_BENCHMARKS)

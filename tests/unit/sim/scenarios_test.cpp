@@ -91,6 +91,17 @@ TEST(Scenarios, SameSeedIsBitIdenticalOtherSeedIsNot) {
   EXPECT_FALSE(samePoses(a.odometry, c.odometry));
 }
 
+TEST(Scenarios, OdometryAteOverManySeedsAveragesTheModelsExpectation) {
+  // E[ATE^2] = 2 sigma^2 = 12.5 m^2 (+0.02 local); 40 odometry draws over one drive's truth.
+  const SimulatedDrive d = simulateScenario("town-rural", kDefaultScenarioSeed);
+  double sum_sq = 0.0;
+  for (std::uint64_t seed = 100; seed < 140; ++seed) {
+    Rng rng = makeRng(seed, RngStream::Odometry);
+    sum_sq += std::pow(positionRmse(d.groundtruth, simulateOdometry(d.groundtruth, OdometryNoiseConfig{}, rng)), 2);
+  }
+  EXPECT_NEAR(sum_sq / 40.0, 12.5, 0.2 * 12.5);
+}
+
 TEST(Scenarios, GroundTruthFollowsLaneCentresAtRealisticSpeeds) {
   const SimulatedDrive d = simulateScenario("urban", kDefaultScenarioSeed);
   double worst = 0.0;

@@ -5,7 +5,8 @@
 namespace lanegeo::core {
 
 std::vector<DalmrPoint> dalmrPoints(const Polyline2& clean_points, std::uint32_t polyline_index,
-                                    const DalmrConfig& config, std::size_t max_points) {
+                                    const DalmrConfig& config, std::size_t max_points,
+                                    MarkingType type) {
   const Polyline2 resampled = resamplePolyline(clean_points, config.resample_step_m, max_points);
   const std::vector<double> delta = absoluteDeltaAngles(resampled);
   const std::vector<Eigen::Vector2d> tangents = polylineTangents(resampled);
@@ -15,6 +16,7 @@ std::vector<DalmrPoint> dalmrPoints(const Polyline2& clean_points, std::uint32_t
     out[l].weighted_delta_angle_m = delta[l] * config.delta_angle_weight_m_per_rad;  // Eq. 6
     out[l].tangent = tangents[l];
     out[l].polyline = polyline_index;
+    out[l].type = type;
   }
   return out;
 }

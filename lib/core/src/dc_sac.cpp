@@ -32,7 +32,7 @@ double truncatedSum(const std::vector<DalmrPoint>& det, const std::vector<std::u
   for (const std::uint32_t k : subset) {
     double d2 = tau2;
     const Eigen::Vector2d p = r * det[k].position + t;
-    if (local.nearest(p, det[k].weighted_delta_angle_m, tau, &d2) < 0) d2 = tau2;
+    if (local.nearest(p, det[k].weighted_delta_angle_m, det[k].type, tau, &d2) < 0) d2 = tau2;
     sum += std::min(d2, tau2);
     if (sum > bound) break;
   }
@@ -56,6 +56,7 @@ void candidates(const DalmrPoint& d, const LocalMap& local, const Pose2& predict
     if (std::abs(l.tangent.dot(world_tangent)) < min_dot) continue;
     if (std::abs(l.weighted_delta_angle_m - d.weighted_delta_angle_m) > cfg.pair_tolerance_m)
       continue;
+    if (!typesCompatible(l.type, d.type)) continue;
     out[kept++] = k;
   }
   out.resize(kept);
@@ -121,7 +122,7 @@ std::vector<Association> associateNearest(const std::vector<DalmrPoint>& det,
   for (std::size_t k = 0; k < det.size(); ++k) {
     const Eigen::Vector2d p = pose.transform(det[k].position);
     double d2 = tau2;
-    const int j = local.nearest(p, det[k].weighted_delta_angle_m, threshold_m, &d2);
+    const int j = local.nearest(p, det[k].weighted_delta_angle_m, det[k].type, threshold_m, &d2);
     if (j < 0 || d2 > tau2) {
       sum += tau2;
       continue;

@@ -56,7 +56,7 @@ LaneMap::LaneMap(const std::vector<MapMarking>& markings, const LaneMapConfig& c
     }
     const auto index = static_cast<std::uint32_t>(markings_.size());
     std::vector<DalmrPoint> pts =
-        dalmrPoints(clean.points, index, config.dalmr, config.max_points_per_marking);
+        dalmrPoints(clean.points, index, config.dalmr, config.max_points_per_marking, m.type);
     if (pts.size() >= config.max_points_per_marking)
       warnings_.push_back("marking " + std::to_string(m.id) + ": cut at max_points_per_marking");
     markings_.push_back({m.id, m.type, points_.size(), pts.size()});

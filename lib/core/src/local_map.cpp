@@ -15,6 +15,7 @@ void LocalMap::build(const LaneMap& map, const Eigen::Vector2d& centre, double r
   cell_start_.clear();
   nx_ = ny_ = 0;
   cell_m_ = cell_m > 0.0 ? cell_m : 1.0;
+  half_step_m_ = 0.5 * map.config().dalmr.resample_step_m;
   map.radiusQuery(centre, radius_m, query_buffer_);
   if (query_buffer_.empty()) return;
   std::sort(query_buffer_.begin(), query_buffer_.end());  // deterministic order
@@ -53,8 +54,8 @@ bool LocalMap::cellOf(const Eigen::Vector2d& p, long* cx, long* cy) const {
   return *cx >= 0 && *cy >= 0 && *cx < nx_ && *cy < ny_;
 }
 
-int LocalMap::nearest(const Eigen::Vector2d& p, double weighted_delta_m, double max_dist_m,
-                      double* dist2) const {
+int LocalMap::nearest(const Eigen::Vector2d& p, double weighted_delta_m, MarkingType type,
+                      double max_dist_m, double* dist2) const {
   long cx = 0, cy = 0;
   if (points_.empty()) return -1;
   const bool inside = cellOf(p, &cx, &cy);
@@ -67,7 +68,12 @@ int LocalMap::nearest(const Eigen::Vector2d& p, double weighted_delta_m, double 
       const auto c = static_cast<std::size_t>(y * nx_ + x);
       for (std::uint32_t o = cell_start_[c]; o < cell_start_[c + 1]; ++o) {
         const DalmrPoint& q = points_[order_[o]];
-        const double planar2 = (q.position - p).squaredNorm();
+        if (!typesCompatible(q.type, type)) continue;
+        const Eigen::Vector2d v = p - q.position;
+        const double along = q.tangent.dot(v);
+        const double perp = q.tangent.x() * v.y() - q.tangent.y() * v.x();
+        const double beyond = std::max(0.0, std::abs(along) - half_step_m_);
+        const double planar2 = perp * perp + beyond * beyond;
         if (planar2 > max2) continue;
         const double dw = q.weighted_delta_angle_m - weighted_delta_m;
         const double d2 = planar2 + dw * dw;

@@ -116,7 +116,8 @@ Localizer::Detections Localizer::prepareDetections(const Frame& f, Estimate& e) 
     }
     const std::size_t room = std::min(in.max_points_per_polyline, in.max_points_per_frame - d.points.size());
     std::vector<DalmrPoint> pts =
-        dalmrPoints(clean.points, static_cast<std::uint32_t>(d.clean_polylines.size()), dalmr, room);
+        dalmrPoints(clean.points, static_cast<std::uint32_t>(d.clean_polylines.size()), dalmr, room,
+                    in.use_marking_type ? f.markings[h].type : MarkingType::Unknown);
     for (const DalmrPoint& p : pts) d.max_range_m = std::max(d.max_range_m, p.position.norm());
     d.points.insert(d.points.end(), pts.begin(), pts.end());
     d.clean_polylines.push_back(std::move(clean.points));
@@ -153,6 +154,12 @@ void Localizer::processFrame(const Frame& f, Estimate& e) {
   std::vector<GraphLandmark> landmarks;
   const double tau = config_.dcsac.inlier_threshold_m;
   bool at_bound = false;
+  // Self-tuning factor of Eq. 8 (1 for the static baselines): how informative the scene is.
+  const double info_factor = config_.self_tuning.enabled
+                                 ? selfTuningFactor(e.pseudo_entropy_per_m, config_.self_tuning.s_min_per_m)
+                                 : 1.0;
+  const bool informative = info_factor >= config_.relocalization.min_search_fraction &&
+                           !config_.dcsac.maxArea().isZero();
   if (!map_ || map_->empty()) {
     e.status = FrameStatus::NoMap;
   } else if (det.points.empty()) {
@@ -162,7 +169,8 @@ void Localizer::processFrame(const Frame& f, Estimate& e) {
     const SearchArea& a = e.search_area;
     const double radius = std::min(config_.input.local_map_max_radius_m,
                                    det.max_range_m * (1.0 + a.yaw_rad) + std::hypot(a.x_m, a.y_m) + tau + 1.0);
-    local_map_.build(*map_, predicted.translation(), radius, std::max(1.0, tau));
+    local_map_.build(*map_, predicted.translation(), radius,
+                     std::max(1.0, tau + 0.5 * map_->config().dalmr.resample_step_m));
     e.counts.local_map_points = local_map_.size();
     if (local_map_.empty()) {
       e.status = FrameStatus::OutsideMap;
@@ -172,7 +180,7 @@ void Localizer::processFrame(const Frame& f, Estimate& e) {
       e.dcsac_score = r.score;
       e.counts.associations = e.counts.inliers = r.inliers;
       e.counts.hypotheses = r.hypotheses_tried;
-      at_bound = r.at_search_bound;
+      at_bound = r.at_search_bound && informative;
       if (r.inliers < config_.state.min_inliers) {
         e.status = FrameStatus::TooFewAssociations;
       } else {
@@ -207,9 +215,6 @@ void Localizer::processFrame(const Frame& f, Estimate& e) {
         t = Clock::now();
         // 6a relocalisation: a confident jump moves the whole window (rule in the header)
         const RelocalizationConfig& rl = config_.relocalization;
-        const SearchArea phi = config_.dcsac.maxArea();
-        const bool informative = a.x_m >= rl.min_search_fraction * phi.x_m &&
-                                 a.y_m >= rl.min_search_fraction * phi.y_m && !a.isZero();
         const bool jump = r.correction.translation().norm() > rl.jump_translation_m ||
                           std::abs(r.correction.yaw) > rl.jump_yaw_rad;
         const bool confident = static_cast<double>(r.inliers) >=
@@ -225,7 +230,7 @@ void Localizer::processFrame(const Frame& f, Estimate& e) {
   t = Clock::now();
   // 6b add the frame to the window graph (predict-only frames keep the odometry chain)
   e.predict_only = landmarks.empty();
-  graph_.addFrame(f.prior, initial, std::move(landmarks));
+  graph_.addFrame(f.stamp, f.prior, initial, std::move(landmarks));
   const GraphSolveSummary gs = graph_.solve();
   e.solver_iterations = gs.iterations;
   e.pose = graph_.newestPose();

@@ -32,13 +32,24 @@ ceres::LossFunction* landmarkLoss(GraphLandmark& lm, const WindowGraphConfig& c)
   return nullptr;
 }
 
-/// Squared whitened residual of one landmark at pose x (no loss applied).
+/// Squared whitened residual of one landmark at pose x (no loss applied); the same maths
+/// as PointToLineResidual / PointToPointResidual, evaluated directly.
 double landmarkResidualSq(const GraphLandmark& lm, bool point_to_line, const double* x) {
-  std::unique_ptr<ceres::CostFunction> cost(landmarkCost(lm, point_to_line));
-  double r[2] = {0.0, 0.0};
-  const double* params[1] = {x};
-  cost->Evaluate(params, r, nullptr);
-  return r[0] * r[0] + (point_to_line ? 0.0 : r[1] * r[1]);
+  const double c = std::cos(x[2]), s = std::sin(x[2]);
+  const Eigen::Vector2d e(c * lm.detection.x() - s * lm.detection.y() + x[0] - lm.landmark.x(),
+                          s * lm.detection.x() + c * lm.detection.y() + x[1] - lm.landmark.y());
+  if (point_to_line) {
+    const Eigen::Vector2d n = lm.normal.normalized();
+    const double r = n.dot(e);
+    return r * r / std::max(n.dot(lm.covariance * n), 1e-8);
+  }
+  return e.dot(lm.covariance.inverse() * e);
+}
+
+ceres::CostFunction* absolutePrior(const Pose2& odometry, const WindowGraphConfig& c) {
+  const double ixy = 1.0 / (c.absolute_prior_sigma_xy_m * c.absolute_prior_sigma_xy_m);
+  const double iyaw = 1.0 / (c.absolute_prior_sigma_yaw_rad * c.absolute_prior_sigma_yaw_rad);
+  return PosePriorResidual::create(toVector(odometry), Eigen::Vector3d(ixy, ixy, iyaw).asDiagonal());
 }
 
 ceres::CostFunction* odometryCost(const Pose2& a, const Pose2& b, const WindowGraphConfig& c) {
@@ -72,9 +83,10 @@ void WindowGraph::clear() {
 Pose2 WindowGraph::pose(std::size_t k) const { return fromVector(frames_[k].x); }
 Pose2 WindowGraph::newestPose() const { return frames_.empty() ? Pose2{} : pose(frames_.size() - 1); }
 
-void WindowGraph::addFrame(const Pose2& odometry, const Pose2& initial_estimate,
+void WindowGraph::addFrame(double stamp, const Pose2& odometry, const Pose2& initial_estimate,
                            std::vector<GraphLandmark> landmarks) {
   Frame f;
+  f.stamp = stamp;
   f.odometry = odometry;
   f.x = toVector(initial_estimate);
   f.landmarks = std::move(landmarks);
@@ -103,6 +115,7 @@ void WindowGraph::marginalizeOldest() {
   ceres::Problem::Options po;
   ceres::Problem problem(po);
   problem.AddResidualBlock(PosePriorResidual::create(prior_mean_, prior_info_), nullptr, x1.data());
+  problem.AddResidualBlock(absolutePrior(f1.odometry, config_), nullptr, x1.data());
   for (GraphLandmark& lm : f1.landmarks)
     problem.AddResidualBlock(landmarkCost(lm, config_.point_to_line), landmarkLoss(lm, config_),
                              x1.data());
@@ -132,18 +145,31 @@ void WindowGraph::marginalizeOldest() {
   frames_.pop_front();
 }
 
-double WindowGraph::solveOnce(int* iterations, bool* usable) {
-  ceres::Problem problem;
+void WindowGraph::addWindowFactors(ceres::Problem& problem) {
   problem.AddResidualBlock(PosePriorResidual::create(prior_mean_, prior_info_), nullptr,
                            frames_[0].x.data());
   for (std::size_t k = 0; k < frames_.size(); ++k) {
+    double* xk = frames_[k].x.data();
+    problem.AddResidualBlock(absolutePrior(frames_[k].odometry, config_), nullptr, xk);
     for (GraphLandmark& lm : frames_[k].landmarks)
-      problem.AddResidualBlock(landmarkCost(lm, config_.point_to_line), landmarkLoss(lm, config_),
-                               frames_[k].x.data());
+      problem.AddResidualBlock(landmarkCost(lm, config_.point_to_line), landmarkLoss(lm, config_), xk);
     if (k + 1 < frames_.size())
       problem.AddResidualBlock(odometryCost(frames_[k].odometry, frames_[k + 1].odometry, config_),
-                               nullptr, frames_[k].x.data(), frames_[k + 1].x.data());
+                               nullptr, xk, frames_[k + 1].x.data());
+    if (k + 2 < frames_.size() && config_.motion_prior_sigma_accel_mps2 > 0.0) {
+      const double dt1 = frames_[k + 1].stamp - frames_[k].stamp;
+      const double dt2 = frames_[k + 2].stamp - frames_[k + 1].stamp;
+      if (dt1 > 1e-3 && dt2 > 1e-3)
+        problem.AddResidualBlock(
+            MotionPriorResidual::create(dt1, dt2, config_.motion_prior_sigma_accel_mps2), nullptr,
+            xk, frames_[k + 1].x.data(), frames_[k + 2].x.data());
+    }
   }
+}
+
+double WindowGraph::solveOnce(int* iterations, bool* usable) {
+  ceres::Problem problem;
+  addWindowFactors(problem);
   ceres::Solver::Options options;
   options.linear_solver_type = ceres::DENSE_NORMAL_CHOLESKY;
   options.max_num_iterations = std::max(1, config_.max_iterations);
@@ -199,15 +225,7 @@ void WindowGraph::updateCovariance() {
     problem.AddParameterBlock(f.x.data(), 3);
     params.push_back(f.x.data());
   }
-  problem.AddResidualBlock(PosePriorResidual::create(prior_mean_, prior_info_), nullptr, params[0]);
-  for (std::size_t k = 0; k < frames_.size(); ++k) {
-    for (GraphLandmark& lm : frames_[k].landmarks)
-      problem.AddResidualBlock(landmarkCost(lm, config_.point_to_line), landmarkLoss(lm, config_),
-                               params[k]);
-    if (k + 1 < frames_.size())
-      problem.AddResidualBlock(odometryCost(frames_[k].odometry, frames_[k + 1].odometry, config_),
-                               nullptr, params[k], params[k + 1]);
-  }
+  addWindowFactors(problem);
   const Eigen::MatrixXd j = denseJacobian(problem, params, nullptr);
   const Eigen::MatrixXd h = j.transpose() * j +
                             1e-12 * Eigen::MatrixXd::Identity(j.cols(), j.cols());

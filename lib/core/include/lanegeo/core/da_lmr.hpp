@@ -28,11 +28,20 @@ struct DalmrPoint {
   double weighted_delta_angle_m = 0.0;                 // |Δα| * w, m
   Eigen::Vector2d tangent = Eigen::Vector2d::UnitX();  // unit, along the polyline
   std::uint32_t polyline = 0;                          // index of its polyline
+  MarkingType type = MarkingType::Unknown;             // solid / dashed / unknown
 };
+
+/// Types are compatible unless both are known and differ (a detector that cannot tell
+/// reports Unknown). A dashed detection never matches a solid map line: on a road whose
+/// lanes are all 3.5 m wide this is what tells the lanes apart.
+inline bool typesCompatible(MarkingType a, MarkingType b) {
+  return a == MarkingType::Unknown || b == MarkingType::Unknown || a == b;
+}
 
 /// Resamples a clean polyline (see cleanPolyline) and builds its DA-LMR points.
 std::vector<DalmrPoint> dalmrPoints(const Polyline2& clean_points, std::uint32_t polyline_index,
-                                    const DalmrConfig& config, std::size_t max_points);
+                                    const DalmrConfig& config, std::size_t max_points,
+                                    MarkingType type = MarkingType::Unknown);
 
 /// Squared distance between two DA-LMR points in the 3-D space of Eq. 6 (m²).
 inline double dalmrDistanceSquared(const Eigen::Vector2d& a, double a_w, const Eigen::Vector2d& b,

@@ -22,10 +22,14 @@ class LocalMap {
   std::uint32_t mapIndex(std::size_t k) const { return map_index_[k]; }
 
   /// Local index of the point closest to (p, w) in DA-LMR space (Eq. 6) among those within
-  /// planar distance `max_dist_m` (must be ≤ the cell size); -1 if none. `dist2` gets the
-  /// squared DA-LMR distance.
-  int nearest(const Eigen::Vector2d& p, double weighted_delta_m, double max_dist_m,
-              double* dist2) const;
+  /// planar distance `max_dist_m`; -1 if none. `dist2` gets the squared DA-LMR distance.
+  /// The planar part is the distance to the piece of marking each DA-LMR point stands for
+  /// (its tangent line, ± half a resampling step along it), not to the point itself:
+  /// otherwise a detection between two map points would be up to step / 2 "off" although
+  /// it lies exactly on the marking. max_dist_m + step / 2 must not exceed the cell size.
+  /// Points of an incompatible marking type (typesCompatible) are never returned.
+  int nearest(const Eigen::Vector2d& p, double weighted_delta_m, MarkingType type,
+              double max_dist_m, double* dist2) const;
 
   /// Appends local indices of all points within planar `radius_m` of p.
   void within(const Eigen::Vector2d& p, double radius_m, std::vector<std::uint32_t>& out) const;
@@ -39,6 +43,7 @@ class LocalMap {
   std::vector<std::uint32_t> order_;
   Eigen::Vector2d origin_ = Eigen::Vector2d::Zero();
   double cell_m_ = 1.0;
+  double half_step_m_ = 0.5;
   long nx_ = 0, ny_ = 0;
 };
 

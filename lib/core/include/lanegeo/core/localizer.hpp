@@ -11,15 +11,20 @@
 //   6 relocalisation if ΔT* is a confident jump, add the frame to the window, solve
 //   7 state machine, Estimate
 //
+// A scene is "informative" when its self-tuning factor min(1, S_i / S_min) is at least
+// relocalization.min_search_fraction (always, for the static baselines).
 // State rule. A frame is "bad" when it had detections but yielded fewer than
-// state.min_inliers associations, found no map nearby, or its ΔT* hit the Φ_i bound (the
-// true correction may lie outside the area). Frames without detections are neutral.
+// state.min_inliers associations, found no map nearby, or (informative scenes only) its ΔT*
+// hit the Φ_i bound: the true correction may lie outside the area. On a straight road a
+// small Φ_i is hit all the time without meaning anything (the graph still corrects the pose
+// from the NN associations). Frames without detections are neutral.
 //   INITIALIZING -> TRACKING after init_frames good frames;
 //   any -> DEGRADED after degrade_after_frames consecutive bad frames: Φ_i = Φ (the full
 //          area, self-tuning overridden) to re-acquire the map;
 //   DEGRADED -> LOST after lost_after_frames consecutive bad frames: Φ_i = Φ · lost_search_scale;
 //   DEGRADED / LOST -> TRACKING after recover_after_frames consecutive good frames.
-// Relocalisation: when Φ_i ≥ min_search_fraction · Φ (informative scene or widened search),
+// Relocalisation: in an informative scene (never because of a widened search: a full-area
+// search on a straight road aliases along the road),
 // ΔT* exceeds jump_translation_m or jump_yaw_rad, and inliers ≥ min_inlier_ratio of the
 // detection points, the whole window is moved by that correction and the stale
 // associations of the older frames are dropped (they were made at the wrong poses).

@@ -28,7 +28,7 @@ struct RelocalizationConfig {
   bool enabled = true;
   double jump_translation_m = 0.5;  // |ΔT*| translation that counts as a jump (m)
   double jump_yaw_rad = 0.02;       // |ΔT*| yaw that counts as a jump (rad)
-  double min_search_fraction = 0.5; // only when Φ_i ≥ this fraction of Φ (informative scene)
+  double min_search_fraction = 0.5; // only when min(1, S_i/S_min) ≥ this (informative scene)
   double min_inlier_ratio = 0.5;    // inliers / detection points for a confident jump
 };
 
@@ -51,6 +51,7 @@ struct InputConfig {
   double max_abs_coordinate_m = 1.0e7;         // |prior x|, |prior y| above: absurd (m)
   double min_segment_m = 0.01;                 // closer consecutive points are duplicates (m)
   double local_map_max_radius_m = 120.0;       // cap of the local-map query radius (m)
+  bool use_marking_type = true;                // false: detection types are treated as Unknown
 };
 
 struct LocalizerConfig {

@@ -71,6 +71,37 @@ struct OdometryResidual {
   double c_, s_, sw_t_, sw_r_;
 };
 
+/// Motion-smoothness prior over three consecutive frames (ours, not in the paper): the
+/// velocity in the vehicle frame changes by at most what the acceleration allows,
+///   r = (R_jᵀ (t_k - t_j) / dt_jk - R_iᵀ (t_j - t_i) / dt_ij) / (σ_a · (dt_ij + dt_jk) / 2).
+/// A car cannot follow the frame-to-frame jitter of a GNSS-fused prior (here ≈ 0.12 m per
+/// frame); this factor lets the window average it out along the road, where lane lines
+/// carry no information.
+struct MotionPriorResidual {
+  MotionPriorResidual(double dt_ij, double dt_jk, double sigma_accel)
+      : dt_ij_(dt_ij), dt_jk_(dt_jk),
+        inv_sigma_(1.0 / (sigma_accel * 0.5 * (dt_ij + dt_jk))) {}
+  template <typename T>
+  bool operator()(const T* xi, const T* xj, const T* xk, T* r) const {
+    using std::cos;
+    using std::sin;
+    const T ci = cos(xi[2]), si = sin(xi[2]), cj = cos(xj[2]), sj = sin(xj[2]);
+    const T ax = xj[0] - xi[0], ay = xj[1] - xi[1], bx = xk[0] - xj[0], by = xk[1] - xj[1];
+    const T vi_x = (ci * ax + si * ay) / T(dt_ij_), vi_y = (-si * ax + ci * ay) / T(dt_ij_);
+    const T vj_x = (cj * bx + sj * by) / T(dt_jk_), vj_y = (-sj * bx + cj * by) / T(dt_jk_);
+    r[0] = T(inv_sigma_) * (vj_x - vi_x);
+    r[1] = T(inv_sigma_) * (vj_y - vi_y);
+    return true;
+  }
+  static ceres::CostFunction* create(double dt_ij, double dt_jk, double sigma_accel) {
+    return new ceres::AutoDiffCostFunction<MotionPriorResidual, 2, 3, 3, 3>(
+        new MotionPriorResidual(dt_ij, dt_jk, sigma_accel));
+  }
+
+ private:
+  double dt_ij_, dt_jk_, inv_sigma_;
+};
+
 /// Gaussian prior on one pose: r = L (x - x0) with the yaw difference wrapped, LᵀL = Λ.
 /// Carries the marginalised information of frames that left the window.
 struct PosePriorResidual {

@@ -3,12 +3,17 @@
 // between consecutive frames (Eq. 2), and one prior on the oldest pose. When a frame leaves
 // the window it is marginalised (Schur complement of its own factors onto the next pose,
 // first order at the current estimate), so its information stays as that prior: no jump at
-// the window boundary. The very first frame's prior is the odometry pose with the
+// the window boundary. Every frame also has a weak absolute prior at its odometry pose
+// (see absolute_prior_sigma_xy_m). The very first frame's prior is the odometry pose with the
 // odometry's global uncertainty (it anchors the gauge until landmarks do).
 #pragma once
 
 #include <Eigen/Core>
 #include <deque>
+
+namespace ceres {
+class Problem;
+}
 #include <vector>
 
 #include "lanegeo/core/se2.hpp"
@@ -22,11 +27,23 @@ struct WindowGraphConfig {
   // odometry chain to smooth per-frame association noise, small enough to solve in well
   // under a millisecond; the marginalised prior keeps the older information.
   std::size_t window_frames = 10;
-  double odometry_sigma_translation_m = 0.02;  // per-frame relative translation σ (m)
-  double odometry_sigma_translation_per_m = 0.01;  // + σ per metre travelled (m/m)
-  double odometry_sigma_yaw_rad = 0.002;       // per-frame relative yaw σ (rad)
+  double odometry_sigma_translation_m = 0.10;  // per-frame relative translation σ (m)
+  double odometry_sigma_translation_per_m = 0.005;  // + σ per metre travelled (m/m)
+  double odometry_sigma_yaw_rad = 0.001;       // per-frame relative yaw σ (rad)
   double initial_sigma_xy_m = 3.0;             // prior of the first frame: odometry bias (m)
   double initial_sigma_yaw_rad = 0.02;         // prior of the first frame (rad)
+  // Weak absolute prior of every frame at its odometry pose. The odometry is globally
+  // biased (σ ≈ 2.5 m, correlation ≈ 90 s = 900 frames) but bounded; without this factor the
+  // unobserved along-track position would random-walk with the odometry's relative error
+  // forever. Per-frame σ = bias σ · √(correlation frames) so that the frames of one
+  // correlation time together carry about the bias' information, not 900 times it.
+  double absolute_prior_sigma_xy_m = 75.0;     // (m)
+  double absolute_prior_sigma_yaw_rad = 0.2;   // (rad)
+  // Motion-smoothness prior (MotionPriorResidual), ours: σ of the vehicle-frame
+  // acceleration (m/s²); ≤ 0 disables it. 2 m/s² covers the simulator's 1.5 / 2.0 m/s²
+  // acceleration / braking bounds. Its factor on the leaving frame is dropped, not
+  // marginalised (the odometry and landmark information of that frame are kept).
+  double motion_prior_sigma_accel_mps2 = 0.5;
   bool point_to_line = true;                   // Eq. 1 projected on the marking normal
   std::size_t max_landmarks_per_frame = 40;    // associations kept per frame (subsampled)
   RobustLoss robust_loss = RobustLoss::None;
@@ -62,7 +79,7 @@ class WindowGraph {
 
   /// Appends a frame: its odometry pose (for Eq. 2), the initial estimate, its landmarks.
   /// Marginalises the oldest frame first when the window is full.
-  void addFrame(const Pose2& odometry, const Pose2& initial_estimate,
+  void addFrame(double stamp, const Pose2& odometry, const Pose2& initial_estimate,
                 std::vector<GraphLandmark> landmarks);
   GraphSolveSummary solve();
 
@@ -78,12 +95,14 @@ class WindowGraph {
 
  private:
   struct Frame {
+    double stamp = 0.0;
     Pose2 odometry;
     Eigen::Vector3d x = Eigen::Vector3d::Zero();  // estimate (x, y, θ), θ unwrapped
     std::vector<GraphLandmark> landmarks;
   };
   void marginalizeOldest();
   double solveOnce(int* iterations, bool* usable);
+  void addWindowFactors(ceres::Problem& problem);
   void updateCovariance();
 
   WindowGraphConfig config_;

@@ -145,7 +145,8 @@ bool OsmElementScanner::next(Element& element) {
       root_closed_ = true;
     } else {
       end = endOfElement(start, line_);
-      element.text = std::string_view(buffer_.data() + start, end - start);
+      element.data = buffer_.data() + start;
+      element.size = end - start;
       element.line = line_;
       countLines(start, end);
       pos_ = end;

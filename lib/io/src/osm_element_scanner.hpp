@@ -17,7 +17,8 @@ class OsmElementScanner {
   explicit OsmElementScanner(const std::string& path);  // throws IoError when it cannot open
 
   struct Element {
-    std::string_view text;  // "<node .../>" or "<way ...>...</way>"; valid until next()
+    char* data = nullptr;   // "<node .../>" or "<way ...>...</way>", valid (and writable,
+    std::size_t size = 0;   // for in-place parsing) until the next call of next()
     std::size_t line = 0;   // line of its first character (from 1)
   };
 

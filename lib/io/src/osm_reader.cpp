@@ -4,6 +4,7 @@
 // reference is an error), so element order in the file does not matter.
 #include <pugixml.hpp>
 
+#include <algorithm>
 #include <cstring>
 #include <optional>
 #include <sstream>
@@ -55,11 +56,13 @@ class OsmReader {
     OsmElementScanner::Element element;
     pugi::xml_document doc;
     while (scanner.next(element)) {  // bounded by the file
+      // In place: no copy per element. pugixml keeps line breaks outside attribute values, so
+      // the line of an error is still found by counting them.
       const pugi::xml_parse_result parsed =
-          doc.load_buffer(element.text.data(), element.text.size(), pugi::parse_default, pugi::encoding_utf8);
+          doc.load_buffer_inplace(element.data, element.size, pugi::parse_default, pugi::encoding_utf8);
       if (!parsed) {
-        const auto before = element.text.substr(0, static_cast<std::size_t>(parsed.offset));
-        throw IoError(path_, element.line + static_cast<std::size_t>(std::count(before.begin(), before.end(), '\n')),
+        char* end = element.data + std::min(element.size, static_cast<std::size_t>(parsed.offset));
+        throw IoError(path_, element.line + static_cast<std::size_t>(std::count(element.data, end, '\n')),
                       "XML", std::string(parsed.description()) + " (malformed file)");
       }
       const pugi::xml_node e = doc.first_child();

@@ -2,6 +2,7 @@
 lanegeo_add_gtest(NAME io_unit_tests
   SOURCES
     test_projection.cpp
+    test_osm_real_maps.cpp
     test_osm_map_loader.cpp
     test_geojson_map_loader.cpp
     test_map_writer.cpp

@@ -46,31 +46,13 @@ void append(PlannedRoute& r, const core::Polyline2& pts, std::uint64_t lane_id) 
     r.path.push_back(p);
   }
 }
-}  // namespace
 
-PlannedRoute planRoute(const io::MapData& map, const RouteConfig& config,
-                       double junction_min_heading_spread_deg, std::uint64_t seed) {
-  const LaneGraph g = buildLaneGraph(map, config.successor_join_tolerance_m,
-                                     config.successor_max_heading_change_deg);
-  if (g.traversals.empty()) {
-    throw std::invalid_argument("planRoute: the map has no drivable lane with a usable centre line (" +
-                                std::to_string(map.lanes.size()) + " lanes given)");
-  }
-  Rng rng = makeRng(seed, RngStream::Route);
+// Drives from traversal `current` until the asked length, a dead end with nothing nearby, or
+// the step limit.
+PlannedRoute driveFrom(const LaneGraph& g, std::size_t current, const RouteConfig& config,
+                       double junction_min_heading_spread_deg, Rng& rng) {
   PlannedRoute route;
   route.warnings = g.warnings;
-  std::size_t current = 0;
-  if (config.start_lane_id != 0) {
-    const auto it = std::find_if(g.traversals.begin(), g.traversals.end(),
-                                 [&](const Traversal& t) { return t.lane_id == config.start_lane_id; });
-    if (it == g.traversals.end()) {
-      throw std::invalid_argument("planRoute: start_lane_id " + std::to_string(config.start_lane_id) +
-                                  " is not a drivable lane of the map");
-    }
-    current = static_cast<std::size_t>(it - g.traversals.begin());
-  } else {
-    current = rng.index(g.traversals.size());
-  }
   const double target_m = config.length_km * 1000.0;
   const double spread_rad = junction_min_heading_spread_deg * 3.14159265358979323846 / 180.0;
   std::vector<int> visits(g.traversals.size(), 0);
@@ -136,6 +118,52 @@ PlannedRoute planRoute(const io::MapData& map, const RouteConfig& config,
     while (!route.junction_s_m.empty() && route.junction_s_m.back() > target_m) route.junction_s_m.pop_back();
   }
   return route;
+}
+
+}  // namespace
+
+PlannedRoute planRoute(const io::MapData& map, const RouteConfig& config,
+                       double junction_min_heading_spread_deg, std::uint64_t seed) {
+  const LaneGraph g = buildLaneGraph(map, config.successor_join_tolerance_m,
+                                     config.successor_max_heading_change_deg);
+  if (g.traversals.empty()) {
+    throw std::invalid_argument("planRoute: the map has no drivable lane with a usable centre line (" +
+                                std::to_string(map.lanes.size()) + " lanes given)");
+  }
+  Rng rng = makeRng(seed, RngStream::Route);
+  if (config.start_lane_id != 0) {
+    const auto it = std::find_if(g.traversals.begin(), g.traversals.end(),
+                                 [&](const Traversal& t) { return t.lane_id == config.start_lane_id; });
+    if (it == g.traversals.end()) {
+      throw std::invalid_argument("planRoute: start_lane_id " + std::to_string(config.start_lane_id) +
+                                  " is not a drivable lane of the map");
+    }
+    return driveFrom(g, static_cast<std::size_t>(it - g.traversals.begin()), config,
+                     junction_min_heading_spread_deg, rng);
+  }
+  // Random start. On open or fragmented lane graphs (a motorway piece, separate scenes) a
+  // random lane may lead to a dead end soon: try a few random starts, keep the first that
+  // reaches the asked length, else the longest.
+  // Lanes nothing leads into (where an open road begins) are tried first, half of the attempts.
+  std::vector<bool> has_predecessor(g.traversals.size(), false);
+  for (const Traversal& t : g.traversals) for (std::size_t s : t.successors) has_predecessor[s] = true;
+  std::vector<std::size_t> sources;
+  for (std::size_t i = 0; i < g.traversals.size(); ++i) if (!has_predecessor[i]) sources.push_back(i);
+  PlannedRoute best;
+  for (int attempt = 0; attempt < config.max_start_attempts; ++attempt) {
+    const bool from_source = !sources.empty() && attempt < config.max_start_attempts / 2;
+    const std::size_t start = from_source ? sources[rng.index(sources.size())] : rng.index(g.traversals.size());
+    PlannedRoute r = driveFrom(g, start, config, junction_min_heading_spread_deg, rng);
+    const bool better = attempt == 0 || r.length_m > best.length_m;
+    if (better) best = std::move(r);
+    if (!best.stopped_early) break;
+  }
+  if (best.stopped_early) {
+    best.warnings.push_back("route: no start among " + std::to_string(config.max_start_attempts) +
+                            " random lanes gives " + std::to_string(config.length_km) + " km; kept the longest (" +
+                            std::to_string(best.length_m) + " m)");
+  }
+  return best;
 }
 
 }  // namespace lanegeo::sim

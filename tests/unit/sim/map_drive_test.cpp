@@ -13,8 +13,10 @@ namespace lanegeo::sim {
 namespace {
 
 std::string dataFile(const std::string& name) {
-  const char* dir = std::getenv("LANEGEO_DATA_DIR");
-  return std::string(dir ? dir : "../shared/data") + "/" + name;
+  // LANEGEO_DATA_DIR, else ../shared/data relative to the source dir (ctest sets both).
+  if (const char* dir = std::getenv("LANEGEO_DATA_DIR")) return std::string(dir) + "/" + name;
+  const char* src = std::getenv("LANEGEO_SOURCE_DIR");
+  return std::string(src ? src : ".") + "/../shared/data/" + name;
 }
 
 io::MapData loadOrSkip(const std::string& file, double lat, double lon, bool& ok) {

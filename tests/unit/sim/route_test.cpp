@@ -1,6 +1,7 @@
 // Route planning over hand-built lane maps: loops, dead ends, turnarounds, junctions.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "lanegeo/sim/route.hpp"
@@ -49,8 +50,9 @@ TEST(Route, DeadEndWithNothingNearbyStopsEarlyAndSaysSo) {
   const PlannedRoute r = planRoute(m, km(1.0), 30.0, 1);
   EXPECT_TRUE(r.stopped_early);
   EXPECT_DOUBLE_EQ(r.length_m, 100.0);
-  ASSERT_FALSE(r.warnings.empty());
-  EXPECT_NE(r.warnings.back().find("dead end"), std::string::npos) << r.warnings.back();
+  const bool said_why = std::any_of(r.warnings.begin(), r.warnings.end(),
+                                    [](const std::string& w) { return w.find("dead end") != std::string::npos; });
+  EXPECT_TRUE(said_why);
 }
 
 TEST(Route, DeadEndsAreLeftByTurningOntoTheOppositeLane) {

@@ -19,6 +19,7 @@ struct RouteConfig {
   double successor_join_tolerance_m = 0.5;     // lanes whose ends meet this close are connected
   double successor_max_heading_change_deg = 60.0;
   int max_lane_steps = 200000;  // bound on the route loop
+  int max_start_attempts = 8;   // random start (start_lane_id 0): starts tried for the length
 };
 
 struct SpeedProfileConfig {

@@ -43,6 +43,11 @@ Dataset openDataset(const std::string& directory) {
   dataset.directory = directory;
   dataset.info = readDatasetInfo(yaml);
   dataset.map_path = resolve(dir, dataset.info.map, yaml, "map");
+  try {
+    mapFormatFromPath(dataset.map_path);
+  } catch (const IoError& e) {
+    throw IoError(yaml, "map", e.reason());
+  }
   dataset.odometry_path = resolve(dir, dataset.info.odometry, yaml, "odometry");
   dataset.detections_path = resolve(dir, dataset.info.detections, yaml, "detections");
   if (dataset.info.groundtruth) {

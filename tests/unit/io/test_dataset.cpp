@@ -69,6 +69,17 @@ TEST(Dataset, MissingFileIsNamed) {
                 "' does not exist or is not a file");
 }
 
+TEST(Dataset, MapOfUnknownFormatIsRefused) {
+  TempDir dir;
+  makeDataset(dir);
+  writeFile(dir.file("map.shp"), "");
+  std::string yaml = kYaml;
+  yaml.replace(yaml.find("map: map.osm"), 12, "map: map.shp");
+  writeFile(dir.file("dataset.yaml"), yaml);
+  EXPECT_CONTAINS(ioErrorMessage([&] { openDataset(dir.path().string()); }),
+                  "dataset.yaml: map: unknown map format '.shp'");
+}
+
 TEST(Dataset, EscapesFromTheDirectoryAreRefused) {
   TempDir dir;
   makeDataset(dir);

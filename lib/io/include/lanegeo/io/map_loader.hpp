@@ -1,6 +1,22 @@
 // Loading a lane-marking map file (OSM XML in Lanelet2/JOSM conventions, or GeoJSON) into
 // world-frame MapData. A malformed or truncated file throws IoError; a map is never
 // returned half-read. Non-fatal skips are listed in MapData::warnings.
+//
+// Markings (file order): OSM ways with type line_thin/line_thick (subtype rule in
+// marking_tags.hpp), plus ways with no tag at all when untagged_ways_as_unknown; GeoJSON
+// LineString/MultiLineString features whose properties.type is absent or line_thin/thick.
+// A marking with < 2 points is skipped with a warning. OSM is read streaming (top-level
+// elements one at a time); GeoJSON is parsed as one JSON document.
+// Lanes (file order): lanelets (OSM relations / GeoJSON features with type "lanelet") of
+// subtype road, highway or play_street. Left/right are oriented in the driving direction
+// (see lane_builder rules: a bound running against the other is reversed; the left bound
+// ends up on the left); the centre is the `centerline` member if present, else the mean of
+// both bounds resampled at <= centre_spacing_m. bidirectional = `one_way` "no"/"false".
+// successors = the `lanegeo:successors` tag if present, else every lane whose start (its
+// bounds' first points, left to left and right to right) lies within successor_tolerance_m
+// of this lane's end, and every two-way lane whose END meets this lane's end with sides
+// swapped (it is then entered driving it backwards). Only this forward direction is
+// listed: the lanes that continue a two-way lane driven backwards are not.
 #pragma once
 
 #include <string>

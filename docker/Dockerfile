@@ -5,7 +5,8 @@
 #            the two binaries, config and Fast DDS profiles; runs as user lanegeo
 #
 # Build from the repository root (the context is the root; docker/Dockerfile.dockerignore
-# and .dockerignore keep build*/ and .git out of it):
+# keeps build*/ and .git out of it; honoured by podman/buildah and Docker BuildKit, which
+# also provides the RUN cache mount below):
 #   docker build -f docker/Dockerfile -t lanegeo .
 #   podman build --format docker -f docker/Dockerfile -t lanegeo .   (docker format keeps
 #                                                                      the HEALTHCHECK)
@@ -29,14 +30,20 @@ COPY lib/ /src/lib/
 COPY service/ /src/service/
 COPY clients/ /src/clients/
 COPY config/ /src/config/
-RUN cmake -S /src -B /src/build -DCMAKE_BUILD_TYPE=Release \
+# The build tree lives in a cache mount kept by the builder between image builds, so a
+# rebuild after a source change recompiles only what changed (COPY keeps the files'
+# modification times). Only the stripped binaries leave it, in /out.
+RUN --mount=type=cache,target=/src/build,id=lanegeo-build,sharing=locked \
+    cmake -S /src -B /src/build -DCMAKE_BUILD_TYPE=Release \
       -DLANEGEO_BUILD_TESTS=OFF -DLANEGEO_BUILD_BENCHMARKS=OFF \
  && cmake --build /src/build -j2 --target lanegeo-service lanegeo \
- && strip /src/build/bin/lanegeo-service /src/build/bin/lanegeo
+ && mkdir -p /out \
+ && cp /src/build/bin/lanegeo-service /src/build/bin/lanegeo /out/ \
+ && strip /out/lanegeo-service /out/lanegeo
 # The runtime list must be exactly the packages owning the libraries the binaries link.
 COPY docker/runtime-deps.sh docker/runtime-packages.txt /src/docker/
 RUN sh /src/docker/runtime-deps.sh --check /src/docker/runtime-packages.txt \
-      /src/build/bin/lanegeo-service /src/build/bin/lanegeo
+      /out/lanegeo-service /out/lanegeo
 
 FROM debian:bookworm AS runtime
 ENV DEBIAN_FRONTEND=noninteractive
@@ -53,13 +60,16 @@ RUN use-apt-sources.sh /tmp/apt-sources \
 RUN groupadd --system --gid 10001 lanegeo \
  && useradd --system --uid 10001 --gid lanegeo --home-dir /var/lib/lanegeo --create-home \
       --shell /usr/sbin/nologin lanegeo \
- && mkdir -p /maps /etc/lanegeo/fastdds
+ && mkdir -p /maps /etc/lanegeo/fastdds \
+ && chown lanegeo:lanegeo /maps
 
-COPY --from=builder /src/build/bin/lanegeo-service /src/build/bin/lanegeo /usr/local/bin/
+COPY --from=builder /out/lanegeo-service /out/lanegeo /usr/local/bin/
 COPY docker/entrypoint.sh /usr/local/bin/lanegeo-entrypoint
 COPY docker/healthcheck.sh /usr/local/bin/lanegeo-healthcheck
-COPY config/lanegeo.yaml /etc/lanegeo/lanegeo.yaml
-COPY config/fastdds/ /etc/lanegeo/fastdds/
+COPY docker/demo.sh /usr/local/bin/lanegeo-demo
+# config/ as /etc/lanegeo/: lanegeo.yaml and fastdds/*.xml (loopback.xml, ...), plus the
+# container profile docker/fastdds/container-udp.xml.
+COPY config/ /etc/lanegeo/
 COPY docker/fastdds/ /etc/lanegeo/fastdds/
 # Fail the build here, not at start-up, if a library is missing.
 RUN ! ldd /usr/local/bin/lanegeo-service /usr/local/bin/lanegeo | grep 'not found' \

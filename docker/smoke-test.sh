@@ -142,7 +142,56 @@ R=("${E[@]}" run --rm --network=host "${run_flags[@]}"
 say "lanegeo selftest (loopback profile, host network)"
 "${R[@]}" --entrypoint lanegeo "$image" selftest || die "lanegeo selftest failed in the image"
 
-"$root/docker/smoke-demo.sh" "$image" "$domain" "${E[*]}" "${run_flags[*]}" ||
-  die "the demo failed in the image"
+# The demo: lanegeo-service in one container (the image's entry point, health check),
+# lanegeo-demo in another (simulate town-rural, load its map, replay, ATE within bound).
+demo_dir="$cache/demo"
+rm -rf "$demo_dir"
+mkdir -p "$demo_dir"
+chown 10001:10001 "$demo_dir" 2>/dev/null || chmod 0777 "$demo_dir"  # the image's user writes
+service="lanegeo-smoke-$$"
+cleanup() {
+  "${E[@]}" rm -f -t 0 "$service" >/dev/null 2>&1 || true
+}
+trap cleanup EXIT
+service_logs() {
+  say "--- lanegeo-service log ---"
+  "${E[@]}" logs "$service" 2>&1 | tail -n 40 || true
+}
+say "starting lanegeo-service (container $service, domain $domain)"
+health_flags=()
+[ "$engine" = podman ] && health_flags=(--health-interval disable)  # no systemd timers here
+"${E[@]}" run -d --name "$service" --network=host "${run_flags[@]}" "${health_flags[@]}" \
+  -e "ROS_DOMAIN_ID=$domain" -e LANEGEO_DDS_PROFILE=/etc/lanegeo/fastdds/loopback.xml \
+  -v "$demo_dir:/maps:ro" "$image" > "$cache/service-run.log" 2>&1 ||
+  die "cannot start the service container: $(cat "$cache/service-run.log")"
+
+# HEALTHCHECK: healthy once the service answers on lanegeo/status (bounded wait).
+healthy=""
+for _ in $(seq 1 12); do
+  if [ "$engine" = podman ]; then
+    "${E[@]}" healthcheck run "$service" > /dev/null 2>&1 && healthy=yes
+  else
+    [ "$(docker inspect --format '{{.State.Health.Status}}' "$service")" = healthy ] && healthy=yes
+  fi
+  [ -n "$healthy" ] && break
+  [ "$("${E[@]}" inspect --format '{{.State.Running}}' "$service")" = true ] ||
+    { service_logs; die "lanegeo-service exited during start-up"; }
+  sleep 5
+done
+[ -n "$healthy" ] || { service_logs; die "the service never became healthy (lanegeo status)"; }
+say "health check: healthy ($("${E[@]}" exec "$service" lanegeo-healthcheck 2>&1 | tail -n 1))"
+
+say "lanegeo-demo (replay of town-rural through the service)"
+if ! "${R[@]}" -v "$demo_dir:/maps" --entrypoint lanegeo-demo "$image" /maps/demo 2>&1 |
+     tee "$cache/demo.log"; then
+  service_logs
+  die "lanegeo-demo failed (log: $cache/demo.log)"
+fi
+
+say "stopping lanegeo-service (SIGTERM)"
+"${E[@]}" stop -t 20 "$service" > /dev/null
+code=$("${E[@]}" inspect --format '{{.State.ExitCode}}' "$service")
+service_logs
+[ "$code" = 0 ] || die "lanegeo-service exited with $code after SIGTERM (expected 0)"
 
 say "passed in $(elapsed)"

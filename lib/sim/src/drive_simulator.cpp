@@ -28,6 +28,8 @@ void validateDriveConfig(const DriveConfig& c) {
   require(c.route.successor_max_heading_change_deg > 0.0 && c.route.successor_max_heading_change_deg <= 180.0,
           "route.successor_max_heading_change_deg", "in (0, 180]", c.route.successor_max_heading_change_deg);
   require(c.route.max_lane_steps >= 1, "route.max_lane_steps", ">= 1", c.route.max_lane_steps);
+  require(c.route.marked_lane_radius_m >= 0.0 && c.route.marked_lane_radius_m <= 100.0,
+          "route.marked_lane_radius_m", "in [0, 100]", c.route.marked_lane_radius_m);
   require(c.route.max_start_attempts >= 1 && c.route.max_start_attempts <= 1000, "route.max_start_attempts",
           "in [1, 1000]", c.route.max_start_attempts);
   const SpeedProfileConfig& s = c.speed;

@@ -53,7 +53,36 @@ std::vector<std::size_t> LaneGraph::startsNear(const Vec2& p, double radius_m) c
   return found;
 }
 
-LaneGraph buildLaneGraph(const io::MapData& map, double join_tolerance_m, double max_heading_change_deg) {
+// How much of each traversal runs along painted markings (routes prefer those: the paper's
+// drives stayed where the map had been annotated).
+void markCoverage(const io::MapData& map, double radius_m, LaneGraph& g) {
+  const double cell = std::max(1.0, radius_m);
+  std::unordered_map<std::int64_t, std::vector<Vec2>> grid;
+  for (const auto& m : map.markings) {
+    if (m.points.size() < 2) continue;
+    for (const Vec2& p : geom::resample(m.points, 2.0)) grid[cellKey(cellOf(p.x(), cell), cellOf(p.y(), cell))].push_back(p);
+  }
+  for (Traversal& t : g.traversals) {
+    const core::Polyline2 samples = geom::resample(t.centre, 5.0);
+    std::size_t marked = 0;
+    for (const Vec2& p : samples) {
+      bool found = false;
+      const std::int64_t cx = cellOf(p.x(), cell), cy = cellOf(p.y(), cell);
+      for (std::int64_t dx = -1; dx <= 1 && !found; ++dx) {
+        for (std::int64_t dy = -1; dy <= 1 && !found; ++dy) {
+          const auto it = grid.find(cellKey(cx + dx, cy + dy));
+          if (it == grid.end()) continue;
+          for (const Vec2& q : it->second) if ((q - p).norm() <= radius_m) { found = true; break; }
+        }
+      }
+      marked += found ? 1 : 0;
+    }
+    t.marked_fraction = samples.empty() ? 0.0 : static_cast<double>(marked) / static_cast<double>(samples.size());
+  }
+}
+
+LaneGraph buildLaneGraph(const io::MapData& map, double join_tolerance_m, double max_heading_change_deg,
+                         double marked_radius_m) {
   LaneGraph g;
   std::unordered_map<std::uint64_t, std::size_t> forward_of;  // lane id -> forward traversal
   for (const io::Lane& lane : map.lanes) {
@@ -107,6 +136,7 @@ LaneGraph buildLaneGraph(const io::MapData& map, double join_tolerance_m, double
     std::sort(t.successors.begin(), t.successors.end());
     t.successors.erase(std::unique(t.successors.begin(), t.successors.end()), t.successors.end());
   }
+  markCoverage(map, marked_radius_m, g);
   return g;
 }
 

@@ -19,6 +19,7 @@ struct Traversal {
   double length_m = 0.0;
   geom::Vec2 start_heading{1.0, 0.0}, end_heading{1.0, 0.0};  // unit vectors
   std::vector<std::size_t> successors;  // traversal indices
+  double marked_fraction = 0.0;  // share of the centre (every 5 m) with a map marking nearby
 };
 
 struct LaneGraph {
@@ -31,6 +32,9 @@ struct LaneGraph {
   std::vector<std::pair<std::int64_t, std::size_t>> start_cells;  // (cell key, traversal), sorted
 };
 
-LaneGraph buildLaneGraph(const io::MapData& map, double join_tolerance_m, double max_heading_change_deg);
+/// marked_radius_m: a centre sample counts as marked when a marking point (every 2 m) lies
+/// within this distance.
+LaneGraph buildLaneGraph(const io::MapData& map, double join_tolerance_m, double max_heading_change_deg,
+                         double marked_radius_m);
 
 }  // namespace lanegeo::sim

@@ -11,6 +11,7 @@ namespace lanegeo::sim {
 namespace {
 using geom::Vec2;
 constexpr double kTurnaroundMinArmM = 5.0;  // a turnaround swings at least this far out
+constexpr double kMarkedTier = 0.2;         // lanes with less marked length count as unmarked
 
 double headingSpread(const LaneGraph& g, const std::vector<std::size_t>& succ) {
   double spread = 0.0;
@@ -24,14 +25,18 @@ double headingSpread(const LaneGraph& g, const std::vector<std::size_t>& succ) {
   return spread;
 }
 
-// Least visited candidate, ties broken at random (prefer_unvisited), else uniform.
-std::size_t choose(const std::vector<std::size_t>& cands, const std::vector<int>& visits, bool prefer_unvisited,
-                   Rng& rng) {
-  if (!prefer_unvisited) return cands[rng.index(cands.size())];
-  int least = visits[cands.front()];
-  for (std::size_t c : cands) least = std::min(least, visits[c]);
+// Marked lanes first (when config.prefer_marked_lanes), then the least visited
+// (prefer_unvisited), ties broken at random.
+std::size_t choose(const LaneGraph& g, const std::vector<std::size_t>& cands, const std::vector<int>& visits,
+                   const RouteConfig& config, Rng& rng) {
+  auto tier = [&](std::size_t c) {
+    const int unmarked = config.prefer_marked_lanes && g.traversals[c].marked_fraction < kMarkedTier ? 1 : 0;
+    return std::make_pair(unmarked, config.prefer_unvisited ? visits[c] : 0);
+  };
+  auto least = tier(cands.front());
+  for (std::size_t c : cands) least = std::min(least, tier(c));
   std::vector<std::size_t> best;
-  for (std::size_t c : cands) if (visits[c] == least) best.push_back(c);
+  for (std::size_t c : cands) if (tier(c) == least) best.push_back(c);
   return best[rng.index(best.size())];
 }
 
@@ -56,9 +61,12 @@ PlannedRoute driveFrom(const LaneGraph& g, std::size_t current, const RouteConfi
   const double target_m = config.length_km * 1000.0;
   const double spread_rad = junction_min_heading_spread_deg * 3.14159265358979323846 / 180.0;
   std::vector<int> visits(g.traversals.size(), 0);
+  double last_marked_fraction = 0.0;
   for (int step = 0; step < config.max_lane_steps; ++step) {
     const Traversal& t = g.traversals[current];
     append(route, t.centre, t.lane_id);
+    route.marked_length_m += t.length_m * t.marked_fraction;
+    last_marked_fraction = t.marked_fraction;
     route.lane_ids.push_back(t.lane_id);
     ++visits[current];
     if (route.length_m >= target_m) break;
@@ -66,7 +74,7 @@ PlannedRoute driveFrom(const LaneGraph& g, std::size_t current, const RouteConfi
       if (t.successors.size() >= 2 && headingSpread(g, t.successors) > spread_rad) {
         route.junction_s_m.push_back(route.length_m);
       }
-      current = choose(t.successors, visits, config.prefer_unvisited, rng);
+      current = choose(g, t.successors, visits, config, rng);
       continue;
     }
     // Dead end: turn around onto a lane starting nearby (the least driven; a two-way lane's
@@ -82,7 +90,7 @@ PlannedRoute driveFrom(const LaneGraph& g, std::size_t current, const RouteConfi
                                std::to_string(config.turnaround_search_radius_m) + " m; drive stopped early");
       break;
     }
-    const std::size_t next = choose(near, visits, true, rng);
+    const std::size_t next = choose(g, near, visits, config, rng);
     const Traversal& u = g.traversals[next];
     const Vec2 p0 = t.centre.back(), p1 = u.centre.front();
     core::Polyline2 turn = geom::bezierConnector(p0, t.end_heading, p1, u.start_heading, 0.5);
@@ -114,6 +122,7 @@ PlannedRoute driveFrom(const LaneGraph& g, std::size_t current, const RouteConfi
       route.path.push_back(end);
       route.segment_lane_ids.push_back(cut_lane);
     }
+    route.marked_length_m -= (route.length_m - target_m) * last_marked_fraction;
     route.length_m = target_m;
     while (!route.junction_s_m.empty() && route.junction_s_m.back() > target_m) route.junction_s_m.pop_back();
   }
@@ -125,7 +134,7 @@ PlannedRoute driveFrom(const LaneGraph& g, std::size_t current, const RouteConfi
 PlannedRoute planRoute(const io::MapData& map, const RouteConfig& config,
                        double junction_min_heading_spread_deg, std::uint64_t seed) {
   const LaneGraph g = buildLaneGraph(map, config.successor_join_tolerance_m,
-                                     config.successor_max_heading_change_deg);
+                                     config.successor_max_heading_change_deg, config.marked_lane_radius_m);
   if (g.traversals.empty()) {
     throw std::invalid_argument("planRoute: the map has no drivable lane with a usable centre line (" +
                                 std::to_string(map.lanes.size()) + " lanes given)");
@@ -147,20 +156,34 @@ PlannedRoute planRoute(const io::MapData& map, const RouteConfig& config,
   // Lanes nothing leads into (where an open road begins) are tried first, half of the attempts.
   std::vector<bool> has_predecessor(g.traversals.size(), false);
   for (const Traversal& t : g.traversals) for (std::size_t s : t.successors) has_predecessor[s] = true;
-  std::vector<std::size_t> sources;
-  for (std::size_t i = 0; i < g.traversals.size(); ++i) if (!has_predecessor[i]) sources.push_back(i);
+  std::vector<std::size_t> sources, marked;
+  for (std::size_t i = 0; i < g.traversals.size(); ++i) {
+    if (!has_predecessor[i]) sources.push_back(i);
+    if (g.traversals[i].marked_fraction >= kMarkedTier) marked.push_back(i);
+  }
+  if (config.prefer_marked_lanes) {  // marked sources, if the map has any
+    std::vector<std::size_t> marked_sources;
+    for (std::size_t i : sources) if (g.traversals[i].marked_fraction >= kMarkedTier) marked_sources.push_back(i);
+    if (!marked_sources.empty()) sources.swap(marked_sources);
+  } else {
+    marked.clear();
+  }
+  const std::vector<std::size_t>& anywhere = marked;
   PlannedRoute best;
   for (int attempt = 0; attempt < config.max_start_attempts; ++attempt) {
     const bool from_source = !sources.empty() && attempt < config.max_start_attempts / 2;
-    const std::size_t start = from_source ? sources[rng.index(sources.size())] : rng.index(g.traversals.size());
+    const std::size_t start = from_source        ? sources[rng.index(sources.size())]
+                              : anywhere.empty() ? rng.index(g.traversals.size())
+                                                 : anywhere[rng.index(anywhere.size())];
     PlannedRoute r = driveFrom(g, start, config, junction_min_heading_spread_deg, rng);
-    const bool better = attempt == 0 || r.length_m > best.length_m;
+    const bool better = attempt == 0 || (config.prefer_marked_lanes ? r.marked_length_m > best.marked_length_m
+                                                                     : r.length_m > best.length_m);
     if (better) best = std::move(r);
     if (!best.stopped_early) break;
   }
   if (best.stopped_early) {
     best.warnings.push_back("route: no start among " + std::to_string(config.max_start_attempts) +
-                            " random lanes gives " + std::to_string(config.length_km) + " km; kept the longest (" +
+                            " random lanes gives " + std::to_string(config.length_km) + " km; kept the one with the most marked length (" +
                             std::to_string(best.length_m) + " m)");
   }
   return best;

@@ -88,6 +88,24 @@ TEST(Route, BranchWithDivergingSuccessorsIsAJunction) {
   EXPECT_TRUE(r.lane_ids[1] == 2 || r.lane_ids[1] == 3);
 }
 
+TEST(Route, MarkedBranchIsPreferred) {
+  // Lane 1 forks into 2 (straight, a painted line 1.75 m beside it) and 3 (left, no paint).
+  io::MapData m;
+  m.lanes = {lane(1, {0, 0}, {100, 0}, {2, 3}), lane(2, {100, 0}, {200, 0}), lane(3, {100, 0}, {100, 100})};
+  m.markings.push_back({1, core::MarkingType::Solid, {{0.0, 1.75}, {200.0, 1.75}}});
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    const PlannedRoute r = planRoute(m, km(0.15, 1), 30.0, seed);
+    ASSERT_EQ(r.lane_ids.size(), 2U);
+    EXPECT_EQ(r.lane_ids[1], 2U);
+    EXPECT_NEAR(r.marked_length_m, 150.0, 1e-9);  // lanes 1 and 2 fully marked, cut at 150 m
+  }
+  RouteConfig any = km(0.15, 1);
+  any.prefer_marked_lanes = false;
+  bool took_unmarked = false;
+  for (std::uint64_t seed = 1; seed <= 20 && !took_unmarked; ++seed) took_unmarked = planRoute(m, any, 30.0, seed).lane_ids[1] == 3;
+  EXPECT_TRUE(took_unmarked);
+}
+
 TEST(Route, DeclaredSuccessorFarAwayIsNotAJump) {
   io::MapData m;
   m.lanes = {lane(1, {0, 0}, {100, 0}, {2}), lane(2, {500, 500}, {600, 500})};

@@ -13,13 +13,17 @@ struct RouteConfig {
   double length_km = 7.0;          // the drive stops after this distance (or earlier, reported)
   std::uint64_t start_lane_id = 0;  // 0: a random lane
   bool prefer_unvisited = true;     // at a junction take the least driven successor (ties random)
+  /// Prefer lanes along painted markings (>= 20 % of the centre within marked_lane_radius_m of
+  /// a marking): the paper drove where its map was annotated; real maps are partly unmarked.
+  bool prefer_marked_lanes = true;
+  double marked_lane_radius_m = 6.0;
   /// Dead end (no successor): turn around onto the nearest lane starting within this radius;
   /// nothing there -> the drive stops early and says so in its warnings.
-  double turnaround_search_radius_m = 25.0;
+  double turnaround_search_radius_m = 40.0;
   double successor_join_tolerance_m = 0.5;     // lanes whose ends meet this close are connected
   double successor_max_heading_change_deg = 60.0;
   int max_lane_steps = 200000;  // bound on the route loop
-  int max_start_attempts = 8;   // random start (start_lane_id 0): starts tried for the length
+  int max_start_attempts = 16;  // random start (start_lane_id 0): starts tried for the length
 };
 
 struct SpeedProfileConfig {

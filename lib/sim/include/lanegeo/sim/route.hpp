@@ -17,6 +17,7 @@ struct PlannedRoute {
   std::vector<double> junction_s_m;        // arc lengths where a lane ends at a real junction
   std::vector<std::uint64_t> lane_ids;     // lanes in driving order
   double length_m = 0.0;
+  double marked_length_m = 0.0;  // of it along painted markings (lane length x marked share)
   bool stopped_early = false;
   int turnarounds = 0;
   std::vector<std::string> warnings;

@@ -88,6 +88,13 @@ bool Localizer::validate(const Frame& f, Estimate& e) const {
     e.reason = "frame skipped: prior pose is not finite or beyond input.max_abs_coordinate_m";
     return false;
   }
+  if (has_last_ && (f.prior.translation() - last_prior_.translation()).norm() > config_.input.max_prior_jump_m) {
+    e.status = FrameStatus::InvalidPrior;
+    e.reason = "frame skipped: prior jumped " +
+               std::to_string((f.prior.translation() - last_prior_.translation()).norm()) +
+               " m since the previous frame (input.max_prior_jump_m)";
+    return false;
+  }
   return true;
 }
 

@@ -93,6 +93,7 @@ void validateConfig(const LocalizerConfig& c) {
   require(c.input.max_points_per_frame >= 2, "input.max_points_per_frame", "must be >= 2");
   require(finitePos(c.input.max_detection_range_m), "input.max_detection_range_m", "must be > 0");
   require(finitePos(c.input.max_abs_coordinate_m), "input.max_abs_coordinate_m", "must be > 0");
+  require(finitePos(c.input.max_prior_jump_m), "input.max_prior_jump_m", "must be > 0");
   require(finiteNonNeg(c.input.min_segment_m), "input.min_segment_m", "must be >= 0");
   require(finitePos(c.input.local_map_max_radius_m), "input.local_map_max_radius_m", "must be > 0");
 }

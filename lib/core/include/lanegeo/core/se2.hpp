@@ -78,7 +78,10 @@ inline Pose2 expSE2(const Eigen::Vector3d& xi) {
 /// Logarithm SE(2) -> se(2), inverse of expSE2 for yaw in (-pi, pi].
 inline Eigen::Vector3d logSE2(const Pose2& p) {
   const double theta = normalizeAngle(p.yaw);
-  const Eigen::Vector2d rho = se2V(theta).inverse() * p.translation();
+  const Eigen::Matrix2d v = se2V(theta);  // [a -b; b a]: inverse = [a b; -b a] / (a² + b²)
+  const double a = v(0, 0), b = v(1, 0), det = a * a + b * b;
+  const Eigen::Vector2d t = p.translation();
+  const Eigen::Vector2d rho((a * t.x() + b * t.y()) / det, (-b * t.x() + a * t.y()) / det);
   return {rho.x(), rho.y(), theta};
 }
 

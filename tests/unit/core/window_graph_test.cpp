@@ -1,0 +1,113 @@
+#include "lanegeo/core/window_graph.hpp"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+
+#include <random>
+
+namespace lanegeo::core {
+namespace {
+
+/// Constant body velocity (1 m per frame forward, 0.02 rad per frame): the motion prior
+/// is exactly satisfied, and an odometry that is the truth under a fixed world offset has
+/// exactly the true relative motion.
+Pose2 truthAt(int k) { return expSE2({1.0 * k, 0.0, 0.02 * k}); }
+const Pose2 kOffset{1.0, -0.5, 0.02};
+
+std::vector<GraphLandmark> perfectLandmarks(const Pose2& truth, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> ux(3.0, 30.0), uy(-10.0, 10.0);
+  std::vector<GraphLandmark> out;
+  for (int k = 0; k < 20; ++k) {
+    GraphLandmark lm;
+    lm.detection = Eigen::Vector2d(ux(rng), uy(rng));
+    lm.landmark = truth.transform(lm.detection);
+    lm.covariance = Eigen::Matrix2d::Identity() * 0.05 * 0.05;
+    out.push_back(lm);
+  }
+  return out;
+}
+
+WindowGraphConfig pointConfig(std::size_t n) {
+  WindowGraphConfig c;
+  c.window_frames = n;
+  c.point_to_line = false;
+  c.max_iterations = 20;
+  c.max_solver_time_s = 1.0;
+  return c;
+}
+
+TEST(WindowGraph, RecoversKnownTrajectoryFromPerfectAssociations) {
+  WindowGraph g(pointConfig(10));
+  std::mt19937_64 rng(2);
+  for (int k = 0; k < 25; ++k) {
+    const Pose2 odo = kOffset.compose(truthAt(k));
+    g.addFrame(0.1 * k, odo, odo, perfectLandmarks(truthAt(k), rng));
+    const GraphSolveSummary s = g.solve();
+    ASSERT_TRUE(s.usable);
+    EXPECT_EQ(s.landmark_residuals, 20U * std::min<std::size_t>(k + 1, 10));
+    const Pose2 err = truthAt(k).between(g.newestPose());
+    EXPECT_LT(err.translation().norm(), 1e-3) << "frame " << k;
+    EXPECT_LT(std::abs(err.yaw), 1e-4) << "frame " << k;
+  }
+  EXPECT_EQ(g.size(), 10U);
+  // The covariance is positive definite and small (many exact landmarks).
+  const Eigen::Matrix3d c = g.newestCovariance();
+  EXPECT_GT(c.determinant(), 0.0);
+  EXPECT_LT(c(0, 0), 1e-3);
+}
+
+TEST(WindowGraph, MarginalisedPriorKeepsTheEstimateWhenFramesLeave) {
+  // Landmarks only in the first 3 frames; afterwards odometry only. The odometry is 1.1 m
+  // off in absolute terms: if the information of the first frames vanished at the window
+  // boundary, the estimate would jump towards the odometry.
+  WindowGraph g(pointConfig(5));
+  std::mt19937_64 rng(4);
+  Pose2 previous_error;
+  for (int k = 0; k < 15; ++k) {
+    const Pose2 odo = kOffset.compose(truthAt(k));
+    std::vector<GraphLandmark> lms;
+    if (k < 3) lms = perfectLandmarks(truthAt(k), rng);
+    g.addFrame(0.1 * k, odo, k == 0 ? odo : g.newestPose().compose(kOffset.compose(truthAt(k - 1)).between(odo)), lms);
+    ASSERT_TRUE(g.solve().usable);
+    const Pose2 err = truthAt(k).between(g.newestPose());
+    EXPECT_LT(err.translation().norm(), 0.01) << "frame " << k;
+    if (k > 0) {
+      EXPECT_LT((err.translation() - previous_error.translation()).norm(), 0.005) << "jump at " << k;
+    }
+    previous_error = err;
+  }
+}
+
+TEST(WindowGraph, ApplyCorrectionMovesEveryPose) {
+  WindowGraph g(pointConfig(5));
+  for (int k = 0; k < 3; ++k) g.addFrame(0.1 * k, truthAt(k), truthAt(k), {});
+  const Pose2 before = g.pose(1);
+  const Pose2 c{2.0, -1.0, 0.1};
+  g.applyCorrection(c);
+  const Pose2 after = g.pose(1);
+  const Pose2 expected = c.compose(before);
+  EXPECT_NEAR(after.x, expected.x, 1e-12);
+  EXPECT_NEAR(after.y, expected.y, 1e-12);
+  EXPECT_NEAR(after.yaw, expected.yaw, 1e-12);
+}
+
+TEST(WindowGraph, GncRejectsAGrossOutlierLandmark) {
+  WindowGraphConfig cfg = pointConfig(5);
+  cfg.robust_loss = RobustLoss::GncTls;
+  WindowGraph g(cfg);
+  std::mt19937_64 rng(8);
+  std::vector<GraphLandmark> lms = perfectLandmarks(truthAt(0), rng);
+  for (int k = 0; k < 4; ++k) {  // 4 of 24 associations 3 m off
+    GraphLandmark bad = lms[static_cast<std::size_t>(k)];
+    bad.landmark += Eigen::Vector2d(0.0, 3.0);
+    lms.push_back(bad);
+  }
+  g.addFrame(0.0, truthAt(0), truthAt(0), lms);
+  const GraphSolveSummary s = g.solve();
+  EXPECT_GE(s.gnc_outer_iterations, 1U);
+  EXPECT_LT(truthAt(0).between(g.newestPose()).translation().norm(), 0.01);
+}
+
+}  // namespace
+}  // namespace lanegeo::core

@@ -12,6 +12,7 @@
 #include "lanegeo/eval/localizer_step.hpp"
 #include "lanegeo/eval/trajectory_errors.hpp"
 #include "lanegeo/io/io_error.hpp"
+#include "lanegeo/io/localizer_config_yaml.hpp"
 #include "lanegeo/io/tum.hpp"
 #include "progress_bar.hpp"
 
@@ -23,6 +24,8 @@ struct RunOptions {
   std::string method = "self_tuning_cov";
   std::string out_dir;
   std::optional<std::uint64_t> seed;
+  std::string config_path;     // empty: the preset's defaults
+  bool method_given = false;   // --method on the command line overrides the file's preset
 };
 
 [[noreturn]] void badInput(const std::string& message) {
@@ -42,8 +45,14 @@ void runRun(const RunOptions& o) {
   eval::FrameStep step;
   try {
     const eval::LocalizerSteps steps(in.map.markings);
-    step = o.seed ? steps.make(o.method, *o.seed) : steps.make(o.method);
+    const core::LocalizerConfig config =
+        o.config_path.empty()
+            ? core::presetConfig(o.method)
+            : io::loadLocalizerConfig(o.config_path, o.method_given ? o.method : "");
+    step = steps.make(config, o.seed.value_or(1));
   } catch (const std::invalid_argument& e) {
+    badInput(e.what());
+  } catch (const io::IoError& e) {
     badInput(e.what());
   }
 
@@ -92,12 +101,20 @@ void addRunCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand("run", "Run one method over a dataset directory");
   cmd->add_option("dataset", opts->dataset_dir, "Dataset directory (dataset-format.md)")
       ->required();
-  cmd->add_option("--method", opts->method, "Method preset: " + eval::methodPresetList())
-      ->capture_default_str();
+  auto* method = cmd->add_option("--method", opts->method,
+                                 "Method preset: " + eval::methodPresetList())
+                      ->capture_default_str();
+  cmd->add_option("--config", opts->config_path,
+                  "YAML file with a localizer: section (config/lanegeo.yaml); --method, when "
+                  "given, replaces its preset")
+      ->check(CLI::ExistingFile);
   cmd->add_option("--out", opts->out_dir, "Output directory (estimate.tum, frames.csv)")
       ->required();
-  cmd->add_option("--seed", opts->seed, "Seed of the method's random engine (default: preset's)");
-  cmd->callback([opts] { runRun(*opts); });
+  cmd->add_option("--seed", opts->seed, "Seed of the method's random engine (default 1)");
+  cmd->callback([opts, method] {
+    opts->method_given = method->count() > 0;
+    runRun(*opts);
+  });
 }
 
 }  // namespace lanegeo::cli

@@ -193,11 +193,14 @@ DcSacResult runDcSac(const std::vector<DalmrPoint>& det, const LocalMap& local,
         if (result.hypotheses_tried >= cfg.max_hypotheses) break;
         const DalmrPoint& la = local.point(cand_a[uniformIndex(rng, cand_a.size())]);
         compatible.clear();
+        // | ‖l_a - l_b‖ - d_ab | ≤ tol, compared in squares (no sqrt per candidate).
+        const double lo = std::max(0.0, d_ab - cfg.pair_tolerance_m), hi = d_ab + cfg.pair_tolerance_m;
+        const double lo2 = lo * lo, hi2 = hi * hi;
         for (const std::uint32_t k : cand_b) {
           const DalmrPoint& lb = local.point(k);
-          const double l_ab = std::sqrt(dalmrDistanceSquared(
-              la.position, la.weighted_delta_angle_m, lb.position, lb.weighted_delta_angle_m));
-          if (std::abs(l_ab - d_ab) <= cfg.pair_tolerance_m) compatible.push_back(k);
+          const double l2 = dalmrDistanceSquared(la.position, la.weighted_delta_angle_m, lb.position,
+                                                 lb.weighted_delta_angle_m);
+          if (l2 >= lo2 && l2 <= hi2) compatible.push_back(k);
         }
         if (compatible.empty()) continue;
         const DalmrPoint& lb = local.point(compatible[uniformIndex(rng, compatible.size())]);

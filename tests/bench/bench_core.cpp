@@ -1,0 +1,187 @@
+// lanegeo_bench_core: per-frame cost of Localizer::process for every preset on the
+// simulator's town + rural drive, DC-SAC alone at full Φ on the most informative
+// (intersection) frames, and the per-frame cost with a 10 km vs a 1000 km map.
+// Times are per-thread CPU time (the machine is shared; wall time is reported beside it).
+#include <benchmark/benchmark.h>
+#include <time.h>
+
+#include <algorithm>
+#include <chrono>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "drive_metrics.hpp"
+#include "lanegeo/core/dc_sac.hpp"
+#include "lanegeo/core/localizer.hpp"
+#include "lanegeo/core/polyline.hpp"
+#include "lanegeo/core/pseudo_entropy.hpp"
+#include "lanegeo/sim/scenarios.hpp"
+
+namespace {
+
+using namespace lanegeo;
+
+double threadCpuMs() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) * 1e-6;
+}
+
+double percentile(std::vector<double> v, double p) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  return v[static_cast<std::size_t>(p * static_cast<double>(v.size() - 1))];
+}
+
+struct Drive {
+  sim::SimulatedDrive sim;
+  std::shared_ptr<const core::LaneMap> map;
+  std::vector<core::Frame> frames;
+  std::vector<core::Pose2> groundtruth;
+};
+
+Drive makeDrive(const std::string& scenario, std::uint64_t seed) {
+  Drive d;
+  d.sim = sim::simulateScenario(scenario, seed);
+  d.map = core::LaneMap::build(d.sim.map.markings);
+  for (std::size_t i = 0; i < d.sim.detections.size(); ++i) {
+    core::Frame f;
+    f.stamp = d.sim.detections[i].stamp;
+    f.prior = d.sim.odometry[i].pose;
+    f.markings = d.sim.detections[i].markings;
+    d.frames.push_back(std::move(f));
+    d.groundtruth.push_back(d.sim.groundtruth[i].pose);
+  }
+  return d;
+}
+
+const Drive& townRural() {
+  static const Drive d = makeDrive("town-rural", 1);
+  return d;
+}
+
+/// Runs `frames` through a fresh Localizer and reports per-frame CPU / wall percentiles.
+void runFrames(benchmark::State& state, const std::string& preset,
+               const std::shared_ptr<const core::LaneMap>& map, const std::vector<core::Frame>& frames,
+               const std::vector<core::Pose2>* groundtruth) {
+  std::vector<double> cpu, wall;
+  std::vector<core::Pose2> est;
+  for (auto _ : state) {
+    core::Localizer loc(core::presetConfig(preset), 1);
+    loc.setMap(map);
+    cpu.clear();
+    wall.clear();
+    est.clear();
+    for (const core::Frame& f : frames) {
+      const double c0 = threadCpuMs();
+      const auto w0 = std::chrono::steady_clock::now();
+      const core::Estimate e = loc.process(f);
+      wall.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - w0).count());
+      cpu.push_back(threadCpuMs() - c0);
+      est.push_back(e.pose);
+    }
+  }
+  state.counters["frames"] = static_cast<double>(frames.size());
+  state.counters["cpu_median_ms"] = percentile(cpu, 0.5);
+  state.counters["cpu_p99_ms"] = percentile(cpu, 0.99);
+  state.counters["wall_median_ms"] = percentile(wall, 0.5);
+  state.counters["wall_p99_ms"] = percentile(wall, 0.99);
+  if (groundtruth != nullptr) {
+    const bench::DriveMetrics m = bench::driveMetrics(est, *groundtruth);
+    state.counters["ate_m"] = m.ate_m;
+    state.counters["rpe_m"] = m.rpe_m;
+  }
+}
+
+void BM_ProcessTownRural(benchmark::State& state, const std::string& preset) {
+  const Drive& d = townRural();
+  runFrames(state, preset, d.map, d.frames, &d.groundtruth);
+}
+
+/// DC-SAC alone at full Φ = (5 m, 5 m, 0.2 rad) on the 50 most informative frames (most
+/// negative pseudo-entropy: junctions), predicted pose = the odometry prior.
+void BM_DcSacFullPhi(benchmark::State& state) {
+  const Drive& d = townRural();
+  const core::LocalizerConfig cfg = core::presetConfig("dcsac");
+  std::vector<std::pair<double, std::size_t>> by_entropy;
+  std::vector<std::vector<core::DalmrPoint>> points(d.frames.size());
+  for (std::size_t i = 0; i < d.frames.size(); ++i) {
+    std::vector<core::Polyline2> clean;
+    for (const core::DetectedMarking& m : d.frames[i].markings) {
+      core::CleanedPolyline c = core::cleanPolyline(m.points, 0.01);
+      if (c.points.size() < 2) continue;
+      const auto p = core::dalmrPoints(c.points, static_cast<std::uint32_t>(clean.size()),
+                                       d.map->config().dalmr, 500, m.type);
+      points[i].insert(points[i].end(), p.begin(), p.end());
+      clean.push_back(std::move(c.points));
+    }
+    by_entropy.emplace_back(core::pseudoEntropy(clean, cfg.self_tuning.entropy, 500), i);
+  }
+  std::sort(by_entropy.begin(), by_entropy.end());
+  by_entropy.resize(50);
+  std::vector<double> cpu;
+  std::size_t hypotheses = 0, runs = 0;
+  core::LocalMap local;
+  std::mt19937_64 rng(1);
+  for (auto _ : state) {
+    for (const auto& [s, i] : by_entropy) {
+      const core::Pose2 predicted = d.frames[i].prior;
+      local.build(*d.map, predicted.translation(), 60.0, 1.0);
+      const double c0 = threadCpuMs();
+      const core::DcSacResult r =
+          core::runDcSac(points[i], local, predicted, cfg.dcsac.maxArea(), cfg.dcsac, rng);
+      cpu.push_back(threadCpuMs() - c0);
+      hypotheses += r.hypotheses_tried;
+      ++runs;
+      benchmark::DoNotOptimize(r.correction.x);
+    }
+  }
+  state.counters["cpu_median_ms"] = percentile(cpu, 0.5);
+  state.counters["cpu_p99_ms"] = percentile(cpu, 0.99);
+  state.counters["hypotheses_mean"] = static_cast<double>(hypotheses) / static_cast<double>(runs);
+}
+
+/// The rural scenario's own map (≈ 9 km of markings) vs the same plus far-away filler
+/// roads up to 1000 km: the drive, the local scene and therefore the work are the same, so
+/// any difference is the cost of the map size (k-d tree depth, cache).
+std::shared_ptr<const core::LaneMap> mapWithFiller(const Drive& d, double total_km) {
+  std::vector<core::MapMarking> markings = d.sim.map.markings;
+  double length_m = 0.0;
+  for (const core::MapMarking& m : markings) length_m += core::polylineLength(m.points);
+  std::uint64_t id = 1ULL << 40;
+  for (int road = 0; length_m < total_km * 1000.0; ++road) {  // 3 lines, 1 km each, per road
+    const double x0 = 200000.0 + 1100.0 * (road % 100), y0 = 200000.0 + 20.0 * (road / 100);
+    for (int l = 0; l < 3; ++l) {
+      core::MapMarking m;
+      m.id = id++;
+      m.type = l == 1 ? core::MarkingType::Dashed : core::MarkingType::Solid;
+      m.points = {{x0, y0 + 3.5 * l}, {x0 + 1000.0, y0 + 3.5 * l}};
+      markings.push_back(std::move(m));
+      length_m += 1000.0;
+    }
+  }
+  return core::LaneMap::build(markings);
+}
+
+void BM_MapSize(benchmark::State& state) {
+  static const Drive d = makeDrive("rural", 1);
+  const double km = static_cast<double>(state.range(0));
+  const auto map = km <= 10.0 ? d.map : mapWithFiller(d, km);
+  state.counters["map_points"] = static_cast<double>(map->points().size());
+  runFrames(state, "self_tuning_cov", map, d.frames, nullptr);
+}
+
+}  // namespace
+
+BENCHMARK_CAPTURE(BM_ProcessTownRural, nn, std::string("nn"))->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ProcessTownRural, dcsac, std::string("dcsac"))->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ProcessTownRural, self_tuning, std::string("self_tuning"))->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ProcessTownRural, self_tuning_cov, std::string("self_tuning_cov"))->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ProcessTownRural, dcs, std::string("dcs"))->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ProcessTownRural, gnc, std::string("gnc"))->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DcSacFullPhi)->Iterations(2)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MapSize)->Arg(10)->Arg(1000)->Iterations(1)->Unit(benchmark::kMillisecond);
+
+BENCHMARK_MAIN();

@@ -93,8 +93,9 @@ TEST_P(OfflineRegression, MeetsTheIssueTargets) {
   // 3. The paper's findings: static DC-SAC jumps on straight roads, NN keeps an offset,
   //    DCS and GNC (convex relaxation) land between the full method and static DC-SAC.
   const auto& dcsac = errors("dcsac");
-  if (c.straight_roads)
+  if (c.straight_roads) {
     EXPECT_GE(dcsac.rpe_translation_mean_m, 10.0 * full.rpe_translation_mean_m);
+  }
   EXPECT_GE(errors("nn").ate_rmse_m, 5.0 * full.ate_rmse_m);
   for (const char* between : {"dcs", "gnc"}) {
     const auto& e = errors(between);
@@ -117,7 +118,7 @@ INSTANTIATE_TEST_SUITE_P(
                        {49.0, 8.4}, 2.0, false, false},
         RegressionCase{"a9_motorway", "", "a9_motorway_commonroad.osm", {48.35, 11.72}, 3.0,
                        true, true}),
-    [](const ::testing::TestParamInfo<RegressionCase>& info) { return info.param.name; });
+    [](const ::testing::TestParamInfo<RegressionCase>& p) { return p.param.name; });
 
 }  // namespace
 }  // namespace lanegeo

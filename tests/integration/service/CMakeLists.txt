@@ -1,0 +1,26 @@
+# lanegeo-service as a subprocess (build/bin/lanegeo-service, loopback profile, a domain
+# per test process), driven by the `lanegeo` client commands and by direct DDS endpoints.
+# Each test is bounded by its TIMEOUT; the service is stopped by PID with SIGTERM.
+add_library(lanegeo_service_test_support STATIC service_test_support.cpp)
+target_include_directories(lanegeo_service_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(lanegeo_service_test_support PUBLIC lanegeo_dds lanegeo_io)
+lanegeo_target_warnings(lanegeo_service_test_support)
+
+# The commands and the service must be built before these tests run.
+set(service_test_deps lanegeo lanegeo-service)
+
+lanegeo_add_gtest(NAME test_service_replay SOURCES test_service_replay.cpp
+                  LIBS lanegeo_service_test_support LABELS slow TIMEOUT 400)
+lanegeo_add_gtest(NAME test_service_load_map SOURCES test_service_load_map.cpp
+                  LIBS lanegeo_service_test_support LABELS slow TIMEOUT 300)
+# Drives the service with the client's own DDS endpoints (compiled in from clients/src).
+lanegeo_add_gtest(NAME test_service_bad_samples
+                  SOURCES test_service_bad_samples.cpp
+                          ${PROJECT_SOURCE_DIR}/clients/src/dds_client.cpp
+                          ${PROJECT_SOURCE_DIR}/clients/src/dds_service_link.cpp
+                  LIBS lanegeo_service_test_support LABELS integration TIMEOUT 120)
+target_include_directories(test_service_bad_samples PRIVATE ${PROJECT_SOURCE_DIR}/clients/src)
+target_link_libraries(test_service_bad_samples PRIVATE CLI11::CLI11)
+foreach(t test_service_replay test_service_load_map test_service_bad_samples)
+  add_dependencies(${t} ${service_test_deps})
+endforeach()

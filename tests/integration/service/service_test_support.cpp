@@ -1,0 +1,226 @@
+#include "service_test_support.hpp"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+#include "diagnostic_msgs/msg/DiagnosticArrayPubSubTypes.h"
+#include "lanegeo/dds/participant.hpp"
+#include "lanegeo/dds/topics.hpp"
+#include "lanegeo/dds/wait.hpp"
+
+extern char** environ;
+
+namespace lanegeo::test {
+
+namespace fs = std::filesystem;
+
+std::string binDir() { return fs::read_symlink("/proc/self/exe").parent_path().string(); }
+
+std::string sourceDir() {
+  const char* s = std::getenv("LANEGEO_SOURCE_DIR");
+  if (s == nullptr) throw std::runtime_error("LANEGEO_SOURCE_DIR is not set (run through ctest)");
+  return s;
+}
+
+std::string loopbackProfile() { return sourceDir() + "/config/fastdds/loopback.xml"; }
+
+std::uint32_t serviceTestDomain() { return 100U + static_cast<std::uint32_t>(getpid()) % 100U; }
+
+TempDir::TempDir() {
+  const char* base = std::getenv("TMPDIR");
+  std::string templ = std::string(base != nullptr ? base : "/tmp") + "/lanegeo-test-XXXXXX";
+  if (mkdtemp(templ.data()) == nullptr) throw std::runtime_error("mkdtemp failed");
+  path_ = templ;
+}
+
+TempDir::~TempDir() {
+  std::error_code ec;
+  fs::remove_all(path_, ec);
+}
+
+namespace {
+int exitCodeOf(int status) {
+  if (WIFEXITED(status)) return WEXITSTATUS(status);
+  if (WIFSIGNALED(status)) return 128 + WTERMSIG(status);
+  return -1;
+}
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+}  // namespace
+
+ChildProcess::ChildProcess(const std::vector<std::string>& argv, const std::string& stdout_path,
+                           const std::string& stderr_path,
+                           const std::vector<std::pair<std::string, std::string>>& env)
+    : stdout_path_(stdout_path), stderr_path_(stderr_path) {
+  // Everything the child needs is built before fork (the parent has DDS threads).
+  std::vector<std::string> args = argv;
+  std::vector<char*> cargv;
+  for (auto& a : args) cargv.push_back(a.data());
+  cargv.push_back(nullptr);
+  std::vector<std::string> envs;
+  for (char** e = environ; *e != nullptr; ++e) {
+    const std::string entry(*e);
+    bool overridden = false;
+    for (const auto& [k, v] : env) overridden |= entry.rfind(k + "=", 0) == 0;
+    if (!overridden) envs.push_back(entry);
+  }
+  for (const auto& [k, v] : env) envs.push_back(k + "=" + v);
+  std::vector<char*> cenv;
+  for (auto& e : envs) cenv.push_back(e.data());
+  cenv.push_back(nullptr);
+  const int out = open(stdout_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  const int err = open(stderr_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  if (out < 0 || err < 0) throw std::runtime_error("cannot create " + stdout_path);
+  pid_ = fork();
+  if (pid_ < 0) throw std::runtime_error("fork failed");
+  if (pid_ == 0) {
+    dup2(out, 1);
+    dup2(err, 2);
+    execve(cargv[0], cargv.data(), cenv.data());
+    _exit(127);
+  }
+  close(out);
+  close(err);
+}
+
+ChildProcess::~ChildProcess() {
+  if (running()) terminate(std::chrono::seconds(5));
+}
+
+bool ChildProcess::running() {
+  if (pid_ <= 0 || exit_code_) return false;
+  int status = 0;
+  if (waitpid(pid_, &status, WNOHANG) == pid_) {
+    exit_code_ = exitCodeOf(status);
+    return false;
+  }
+  return true;
+}
+
+std::optional<int> ChildProcess::wait(std::chrono::milliseconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (running() && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return exit_code_;
+}
+
+std::optional<int> ChildProcess::terminate(std::chrono::milliseconds grace) {
+  if (!running()) return exit_code_;
+  kill(pid_, SIGTERM);
+  if (wait(grace)) return exit_code_;
+  kill(pid_, SIGKILL);
+  int status = 0;
+  waitpid(pid_, &status, 0);
+  exit_code_ = exitCodeOf(status);
+  return std::nullopt;
+}
+
+std::string ChildProcess::readStdout() const { return slurp(stdout_path_); }
+std::string ChildProcess::readStderr() const { return slurp(stderr_path_); }
+
+CommandResult runCommand(const std::vector<std::string>& argv, const std::string& work_dir,
+                         std::chrono::seconds timeout,
+                         const std::vector<std::pair<std::string, std::string>>& env) {
+  static int counter = 0;
+  const std::string stem = work_dir + "/cmd" + std::to_string(++counter);
+  ChildProcess p(argv, stem + ".out", stem + ".err", env);
+  CommandResult r;
+  const auto code = p.wait(timeout);
+  if (code) {
+    r.exit_code = *code;
+  } else {
+    p.terminate(std::chrono::seconds(2));
+  }
+  r.out = p.readStdout();
+  r.err = p.readStderr();
+  return r;
+}
+
+void writeServiceConfig(const std::string& path, const ServiceConfigSpec& s) {
+  std::ofstream f(path);
+  f << "service:\n  seed: 1\n  diagnostics_period_s: " << s.diagnostics_period_s << "\n"
+    << s.extra_service_yaml << "maps:\n  max_file_mb: " << s.max_file_mb << "\n";
+  if (!s.startup_map.empty()) f << "  startup: \"" << s.startup_map << "\"\n";
+  f << "  allowed_dirs:\n";
+  for (const auto& d : s.allowed_dirs) f << "    - \"" << d << "\"\n";
+  f << "  projection:\n    type: " << s.projection << "\n    origin:\n      lat: " << s.origin_lat
+    << "\n      lon: " << s.origin_lon << "\n";
+  if (!f) throw std::runtime_error("cannot write " + path);
+}
+
+ServiceUnderTest::ServiceUnderTest(const std::string& config_path, const std::string& work_dir,
+                                   std::uint32_t domain)
+    : process_({binDir() + "/lanegeo-service", "--config", config_path, "--domain",
+                std::to_string(domain), "--dds-profile", loopbackProfile()},
+               work_dir + "/service.out", work_dir + "/service.err") {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  while (std::chrono::steady_clock::now() < deadline && process_.running()) {
+    if (log().find("lanegeo-service: running") != std::string::npos) {
+      started_ = true;
+      return;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+}
+
+std::map<std::string, std::string> readDiagnostics(std::uint32_t domain,
+                                                   std::chrono::milliseconds timeout) {
+  dds::ParticipantOptions o;
+  o.profile_file = loopbackProfile();
+  o.domain_id = domain;
+  o.name = "lanegeo_test_diagnostics";
+  dds::Participant p(o);
+  auto& reader = p.createReader(
+      p.topic<diagnostic_msgs::msg::DiagnosticArrayPubSubType>(dds::topicName("", dds::names::kDiagnostics)),
+      dds::readerQos(dds::Reliability::Reliable, 10));
+  diagnostic_msgs::msg::DiagnosticArray msg;
+  std::map<std::string, std::string> out;
+  if (!dds::takeOne(reader, msg, timeout)) return out;
+  for (const auto& st : msg.status()) {
+    for (const auto& kv : st.values()) out[kv.key()] = kv.value();
+  }
+  return out;
+}
+
+std::uint64_t counter(const std::map<std::string, std::string>& d, const std::string& key) {
+  const auto it = d.find(key);
+  return it == d.end() ? 0 : std::stoull(it->second);
+}
+
+void simulateDataset(const std::string& scenario, std::uint64_t seed, const std::string& dir) {
+  const auto r = runCommand({binDir() + "/lanegeo", "sim", scenario, "--seed", std::to_string(seed),
+                             "--out", dir},
+                            fs::path(dir).parent_path().string());
+  if (r.exit_code != 0) throw std::runtime_error("lanegeo sim failed: " + r.err);
+}
+
+double maxPositionDifference(const std::vector<core::StampedPose>& a,
+                             const std::vector<core::StampedPose>& b, std::size_t* matched) {
+  double worst = 0.0;
+  std::size_t n = 0, j = 0;
+  for (const auto& p : a) {
+    while (j < b.size() && b[j].stamp < p.stamp - 1e-6) ++j;
+    if (j == b.size() || std::abs(b[j].stamp - p.stamp) > 1e-6) continue;
+    worst = std::max(worst, std::hypot(p.pose.x - b[j].pose.x, p.pose.y - b[j].pose.y));
+    ++n;
+  }
+  if (matched != nullptr) *matched = n;
+  return worst;
+}
+
+}  // namespace lanegeo::test

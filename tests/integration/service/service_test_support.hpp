@@ -1,0 +1,132 @@
+// Shared by the lanegeo-service integration tests and the Cyclone DDS interop test: child
+// processes (fork/exec, stopped by PID), temporary directories, service config files, and
+// a DDS reader of the service's /diagnostics key-values. Everything bounded in time.
+#pragma once
+
+#include <sys/types.h>
+
+#include <chrono>
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "lanegeo/core/se2.hpp"
+
+namespace lanegeo::test {
+
+/// build/bin (the directory of the running test executable).
+std::string binDir();
+/// The source tree (LANEGEO_SOURCE_DIR).
+std::string sourceDir();
+/// config/fastdds/loopback.xml of the source tree.
+std::string loopbackProfile();
+/// A DDS domain of this test process's own (100..199), as tests/integration/dds does.
+std::uint32_t serviceTestDomain();
+
+/// A fresh directory under $TMPDIR (or /tmp), removed with its contents at destruction.
+class TempDir {
+ public:
+  TempDir();
+  ~TempDir();
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  const std::string& path() const { return path_; }
+  std::string operator/(const std::string& name) const { return path_ + "/" + name; }
+
+ private:
+  std::string path_;
+};
+
+/// A child process with stdout and stderr redirected to files; the destructor stops it
+/// (SIGTERM, then SIGKILL after 5 s) if it still runs.
+class ChildProcess {
+ public:
+  ChildProcess(const std::vector<std::string>& argv, const std::string& stdout_path,
+               const std::string& stderr_path,
+               const std::vector<std::pair<std::string, std::string>>& env = {});
+  ~ChildProcess();
+  ChildProcess(const ChildProcess&) = delete;
+  ChildProcess& operator=(const ChildProcess&) = delete;
+
+  pid_t pid() const { return pid_; }
+  bool running();
+  /// Waits for the exit up to `timeout`: the exit code (128 + signal), nullopt if still running.
+  std::optional<int> wait(std::chrono::milliseconds timeout);
+  /// SIGTERM, waits up to `grace`; SIGKILL after it (then returns nullopt).
+  std::optional<int> terminate(std::chrono::milliseconds grace = std::chrono::seconds(10));
+  std::string readStdout() const;
+  std::string readStderr() const;
+
+ private:
+  pid_t pid_ = -1;
+  std::optional<int> exit_code_;
+  std::string stdout_path_, stderr_path_;
+};
+
+struct CommandResult {
+  int exit_code = -1;  // -1: killed at the timeout
+  std::string out;
+  std::string err;
+};
+/// Runs a command to its end (killed after `timeout`), in `work_dir`'s files for output.
+CommandResult runCommand(const std::vector<std::string>& argv, const std::string& work_dir,
+                         std::chrono::seconds timeout = std::chrono::seconds(120),
+                         const std::vector<std::pair<std::string, std::string>>& env = {});
+
+/// The service's config file (its maps section, service.seed, the diagnostics period).
+struct ServiceConfigSpec {
+  std::string startup_map;                 // empty: none
+  std::vector<std::string> allowed_dirs;   // maps.allowed_dirs
+  double max_file_mb = 64.0;
+  std::string projection = "local";        // local | utm
+  double origin_lat = 49.0, origin_lon = 8.4;
+  double diagnostics_period_s = 0.2;
+  std::string extra_service_yaml;          // more lines under `service:` (indented 2)
+};
+void writeServiceConfig(const std::string& path, const ServiceConfigSpec& spec);
+
+/// build/bin/lanegeo-service on the loopback profile and the test domain, started and
+/// waited for (its "running" line, at most 20 s).
+class ServiceUnderTest {
+ public:
+  ServiceUnderTest(const std::string& config_path, const std::string& work_dir,
+                   std::uint32_t domain = serviceTestDomain());
+  bool started() const { return started_; }
+  ChildProcess& process() { return process_; }
+  std::string log() const { return process_.readStderr(); }
+
+ private:
+  ChildProcess process_;
+  bool started_ = false;
+};
+
+/// The key-values of the next /diagnostics sample (reliable reader, at most `timeout`);
+/// empty when none arrived.
+std::map<std::string, std::string> readDiagnostics(
+    std::uint32_t domain, std::chrono::milliseconds timeout = std::chrono::seconds(5));
+/// Waits (at most `timeout`) until `predicate(diagnostics)` holds; the last sample read.
+template <class Predicate>
+std::map<std::string, std::string> waitForDiagnostics(std::uint32_t domain, Predicate predicate,
+                                                      std::chrono::milliseconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  std::map<std::string, std::string> last;
+  while (std::chrono::steady_clock::now() < deadline) {
+    last = readDiagnostics(domain, std::chrono::seconds(3));
+    if (!last.empty() && predicate(last)) return last;
+  }
+  return last;
+}
+/// A counter of the diagnostics (0 when absent).
+std::uint64_t counter(const std::map<std::string, std::string>& diagnostics, const std::string& key);
+
+/// `lanegeo sim SCENARIO --seed SEED --out DIR` (a dataset directory with map.osm).
+void simulateDataset(const std::string& scenario, std::uint64_t seed, const std::string& dir);
+
+/// Largest position difference (m) between two trajectories over their common stamps
+/// (matched to 1 us); `matched` receives the number of common stamps.
+double maxPositionDifference(const std::vector<core::StampedPose>& a,
+                             const std::vector<core::StampedPose>& b, std::size_t* matched);
+
+}  // namespace lanegeo::test

@@ -1,0 +1,100 @@
+// Interop: cyclone_replay (Eclipse Cyclone DDS, types from Cyclone's idlc) publishes a
+// drive's odometry and lane markings to lanegeo-service (Fast DDS) and receives its
+// georeferenced_pose; the poses match what `lanegeo replay` records for the same data
+// against a fresh service. Both DDS stacks on 127.0.0.1 only, unicast discovery.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+#include <regex>
+
+#include "lanegeo/dds/convert.hpp"
+#include "lanegeo/io/dataset.hpp"
+#include "lanegeo/io/tum.hpp"
+#include "service_test_support.hpp"
+
+namespace lanegeo::test {
+namespace {
+
+constexpr std::size_t kFrames = 150;
+
+/// cyclone_replay's input: the frames in the order `lanegeo replay` publishes them (the
+/// odometry up to and just past each frame's stamp, then the frame).
+void writeCycloneInput(const std::string& dataset_dir, const std::string& path) {
+  const io::Dataset ds = io::openDataset(dataset_dir);
+  const auto odometry = io::readTum(ds.odometry_path);
+  io::DetectionReader reader = io::openDetections(ds);
+  std::FILE* out = std::fopen(path.c_str(), "w");
+  ASSERT_NE(out, nullptr);
+  auto odo = [&](const core::StampedPose& p) {
+    const auto t = dds::toTimeMsg(p.stamp);
+    const auto q = dds::yawToQuaternion(p.pose.yaw);
+    std::fprintf(out, "O %d %u %.17g %.17g %.17g %.17g\n", t.sec(), t.nanosec(), p.pose.x,
+                 p.pose.y, q.z(), q.w());
+  };
+  std::size_t next = 0;
+  io::DetectionFrame f;
+  for (std::size_t n = 0; n < kFrames && reader.next(f); ++n) {
+    while (next < odometry.size() && odometry[next].stamp <= f.stamp) odo(odometry[next++]);
+    if (next < odometry.size()) odo(odometry[next++]);
+    const auto t = dds::toTimeMsg(f.stamp);
+    std::fprintf(out, "D %d %u %zu\n", t.sec(), t.nanosec(), f.markings.size());
+    for (const auto& m : f.markings) {
+      std::fprintf(out, "M %u %.9g %zu", static_cast<unsigned>(m.type),
+                   static_cast<double>(m.confidence), m.points.size());
+      for (const auto& p : m.points) std::fprintf(out, " %.17g %.17g", p.x(), p.y());
+      std::fprintf(out, "\n");
+    }
+  }
+  std::fclose(out);
+}
+
+TEST(CycloneInterop, PosesMatchLanegeosOwnClient) {
+  TempDir tmp;
+  const std::string ds = tmp / "ds";
+  simulateDataset("rural", 7, ds);
+  ServiceConfigSpec spec;
+  spec.startup_map = ds + "/map.osm";
+  spec.allowed_dirs = {tmp.path()};
+  writeServiceConfig(tmp / "lanegeo.yaml", spec);
+  const std::uint32_t domain = serviceTestDomain();
+
+  {  // lanegeo's own client against a fresh service.
+    ServiceUnderTest service(tmp / "lanegeo.yaml", tmp.path(), domain);
+    ASSERT_TRUE(service.started()) << service.log();
+    const auto r = runCommand({binDir() + "/lanegeo", "replay", ds, "--rate", "max", "--max-frames",
+                               std::to_string(kFrames), "--record", tmp / "fastdds.tum",
+                               "--timeout-ms", "3000", "--domain", std::to_string(domain),
+                               "--dds-profile", loopbackProfile()},
+                              tmp.path(), std::chrono::seconds(120));
+    ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+    EXPECT_EQ(service.process().terminate(), std::optional<int>(0)) << service.log();
+  }
+  writeCycloneInput(ds, tmp / "cyclone_input.txt");
+  {  // The Cyclone DDS client against another fresh service (same start state).
+    ServiceUnderTest service(tmp / "lanegeo.yaml", tmp.path(), domain);
+    ASSERT_TRUE(service.started()) << service.log();
+    const auto r = runCommand(
+        {binDir() + "/cyclone_replay", std::to_string(domain), tmp / "cyclone_input.txt",
+         tmp / "cyclone.tum", "3000"},
+        tmp.path(), std::chrono::seconds(120),
+        {{"CYCLONEDDS_URI", "file://" + sourceDir() + "/tests/interop/cyclonedds-loopback.xml"}});
+    ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+    EXPECT_NE(r.out.find("sent " + std::to_string(kFrames) + " received " + std::to_string(kFrames) +
+                         " timed_out 0"),
+              std::string::npos)
+        << r.out;
+    EXPECT_EQ(service.process().terminate(), std::optional<int>(0)) << service.log();
+  }
+  const auto fast = io::readTum(tmp / "fastdds.tum");
+  const auto cyclone = io::readTum(tmp / "cyclone.tum");
+  EXPECT_EQ(fast.size(), kFrames);
+  EXPECT_EQ(cyclone.size(), kFrames);
+  std::size_t matched = 0;
+  // The lanegeo record has 6 decimals (1 um); the services compute the same poses.
+  EXPECT_LE(maxPositionDifference(fast, cyclone, &matched), 2e-6);
+  EXPECT_EQ(matched, kFrames);
+}
+
+}  // namespace
+}  // namespace lanegeo::test

@@ -69,6 +69,18 @@ std::string renderTrajectorySvg(const TrajectoryPlot& plot, const TrajectorySvgC
   box.min_y -= cfg.margin_m;
   box.max_x += cfg.margin_m;
   box.max_y += cfg.margin_m;
+  // Keep the picture at least min_aspect high (or wide), centred, so a long straight
+  // drive still leaves room for the legend.
+  const double grow_y = cfg.min_aspect * (box.max_x - box.min_x) - (box.max_y - box.min_y);
+  if (grow_y > 0) {
+    box.min_y -= grow_y / 2;
+    box.max_y += grow_y / 2;
+  }
+  const double grow_x = cfg.min_aspect * (box.max_y - box.min_y) - (box.max_x - box.min_x);
+  if (grow_x > 0) {
+    box.min_x -= grow_x / 2;
+    box.max_x += grow_x / 2;
+  }
   const double width_m = box.max_x - box.min_x;
   const double height_m = box.max_y - box.min_y;
   const double height_px = cfg.image_width_px * height_m / width_m;

@@ -69,6 +69,20 @@ TEST(TrajectorySvg, BreaksLinesAtTimeGapsAndRejectsEmptyPlots) {
   EXPECT_THROW(renderTrajectorySvg(TrajectoryPlot{}), std::invalid_argument);
 }
 
+TEST(TrajectorySvg, ALongStraightDriveKeepsRoomForTheLegend) {
+  TrajectoryPlot plot;
+  plot.trajectories.push_back({"est", "blue", {{0, {0, 0, 0}}, {1, {100, 0, 0}}}});
+  pugi::xml_document doc;
+  ASSERT_TRUE(doc.load_string(renderTrajectorySvg(plot).c_str()));
+  // 140 m x 40 m with the margins; the height grows to half the width, centred.
+  const auto vb = numbers(doc.child("svg").attribute("viewBox").value());
+  ASSERT_EQ(vb.size(), 4U);
+  EXPECT_DOUBLE_EQ(vb[0], -20.0);
+  EXPECT_DOUBLE_EQ(vb[1], -35.0);
+  EXPECT_DOUBLE_EQ(vb[2], 140.0);
+  EXPECT_DOUBLE_EQ(vb[3], 70.0);
+}
+
 TEST(RpeEntropySvg, PearsonCorrelationIgnoresMissingValues) {
   EXPECT_NEAR(pearsonCorrelation({1, 2, 3, std::nan("")}, {2, 4, 6, 100}), 1.0, 1e-12);
   EXPECT_NEAR(pearsonCorrelation({1, 2, 3}, {3, 2, 1}), -1.0, 1e-12);

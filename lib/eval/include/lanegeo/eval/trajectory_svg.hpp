@@ -23,6 +23,7 @@ struct TrajectorySvgConfig {
   double margin_m = 20.0;        // free border around everything drawn
   double image_width_px = 1200;  // width attribute; height follows the aspect ratio
   double max_gap_s = 1.0;        // a trajectory line is broken where stamps jump more
+  double min_aspect = 0.5;       // the shorter side is at least this fraction of the longer
 };
 
 struct TrajectoryPlot {

@@ -31,6 +31,9 @@ struct RegressionCase {
   std::uint64_t seed = sim::kDefaultScenarioSeed;
 };
 
+// gtest prints the case by its name instead of a byte dump.
+void PrintTo(const RegressionCase& c, std::ostream* os) { *os << c.name; }
+
 std::string dataDir() {
   if (const char* env = std::getenv("LANEGEO_DATA_DIR")) return env;
   if (const char* src = std::getenv("LANEGEO_SOURCE_DIR"))

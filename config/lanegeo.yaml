@@ -1,103 +1,137 @@
-# lanegeo configuration: every parameter of the method (lanegeo::core::LocalizerConfig),
-# with its default and unit. Keys = C++ struct field names; sections = struct members
-# (lib/core/include/lanegeo/core/localizer_config.hpp and the headers it includes).
-# A key left out keeps its default; `preset` selects the starting point and the other
-# sections override fields of that preset.
+# lanegeo configuration: every parameter of lanegeo-service, with its default and unit.
+# Three sections: `service` (DDS and the real-time loop), `maps` (which maps may be loaded
+# and how they are projected) and `localizer` (the method). A key left out keeps its
+# default; an unknown key or a bad value is a start-up error naming the key and the line.
+# Relative paths are relative to this file's directory.
 
-# Method preset: nn | dcsac | self_tuning | self_tuning_cov (default, the full method) | dcs | gnc
-preset: self_tuning_cov
+service:
+  namespace: ""                  # ROS 2 namespace of every topic ("" = none), e.g. car7
+  domain_id: 0                   # DDS domain (ROS_DOMAIN_ID), 0..232
+  dds_profile: ""                # Fast DDS XML profile; "" = config/fastdds/loopback.xml (loopback only)
+  frame_id: map                  # frame_id of the published poses
+  input_reliability: best_effort # odometry/lane_markings readers: best_effort (matches reliable
+                                 # and best-effort writers, e.g. ROS 2 sensor data) | reliable
+  seed: 1                        # seed of the Localizer's random engine (DC-SAC sampling)
+  reply_wait_ms: 1000            # ms, load_map: wait this long for the client's reply reader
+  diagnostics_period_s: 1.0      # s, /diagnostics period (also an idle lanegeo/status)
+  odometry:
+    buffer_size: 2000            # odometry samples kept (200 s at 10 Hz)
+    max_gap_s: 1.0               # s, never interpolate the prior across a longer gap
+    max_extrapolation_s: 0.05    # s, hold the newest/oldest pose this far beyond its stamp
+    wait_ms: 100                 # ms, a frame not yet covered by odometry waits this long, then is dropped
+    timeout_s: 1.0               # s, no odometry for longer: state DEGRADED
+  detections:
+    queue_size: 10               # frames waiting for the worker; beyond, the oldest is dropped (counted)
+    timeout_s: 2.0               # s, no detections for longer: state DEGRADED
 
-# LaneMapConfig: how the map is turned into DA-LMR points (used when building the LaneMap;
-# the Localizer takes the DA-LMR parameters of the map it is given, so both always agree).
-map:
-  dalmr:                                  # DalmrConfig (paper Eq. 6)
-    resample_step_m: 1.0                  # m, resampling step of map and detections
-    delta_angle_weight_m_per_rad: 0.5     # m/rad, w: third coordinate = |Δα| * w
-  min_segment_m: 0.01                     # m, closer consecutive points are duplicates
-  max_points_per_marking: 200000          # points, cap per map marking after resampling
+maps:
+  allowed_dirs: [/maps]          # load_map paths must resolve (symlinks, ..) inside one of these
+  max_file_mb: 200               # MB, larger map files are refused (PERMISSION_DENIED)
+  untagged_ways_as_unknown: false  # OSM ways without tags count as markings of unknown type
+  startup: ""                    # map loaded at start-up ("" = none: wait for load_map)
+  projection:                    # lat/lon -> world metres, unless a request gives its own origin
+    type: utm                    # utm (world = UTM(origin zone) - UTM(origin)) | local (map in metres)
+    origin: {lat: 49.0, lon: 8.4}  # deg
 
-# SelfTuningConfig (paper Eq. 8): Φ_i = Φ · min(1, S_i / S_min)
-self_tuning:
-  enabled: true                           # false: static Φ every frame (baselines)
-  s_min_per_m: -0.3                       # 1/m, S_min (< 0), S normalised per metre of step
-  entropy:                                # PseudoEntropyConfig (paper Eq. 7)
-    entropy_step_m: 3.0                   # m, detections resampled at this step for S
+# The method (lanegeo::core::LocalizerConfig). Keys = C++ struct field names; sections =
+# struct members (lib/core/include/lanegeo/core/localizer_config.hpp and its includes).
+# `preset` selects the starting point; the other keys override fields of that preset.
+localizer:
 
-# DcSacConfig (paper Sec. IV-B)
-dcsac:
-  search_x_m: 5.0                         # m, Φ x_max (vehicle frame, forward)
-  search_y_m: 5.0                         # m, Φ y_max (vehicle frame, left)
-  search_yaw_rad: 0.2                     # rad, Φ θ_max
-  inlier_threshold_m: 0.3                 # m, τ: DA-LMR distance of inliers / NN radius
-  pair_tolerance_m: 0.3                   # m, distance-compatibility tolerance
-  min_pair_distance_m: 3.0                # m, detection pairs closer than this are not sampled
-  tangent_tolerance_rad: 0.15             # rad, added to θ_max in the tangent test
-  max_hypotheses: 400                     # hypotheses scored per frame (hard bound)
-  map_pairs_per_sample: 6                 # map pairs tried per sampled detection pair
-  max_candidates_per_point: 256           # map candidates kept per detection point
-  score_points: 64                        # detection points in the scoring subset
-  refit_iterations: 4                     # Gauss-Newton iterations of the least-squares refit
-  time_budget_ms: 1.5                     # ms, sampling stops after this (safety net)
+  # Method preset: nn | dcsac | self_tuning | self_tuning_cov (default, the full method) | dcs | gnc
+  preset: self_tuning_cov
 
-# CovarianceConfig (paper Sec. V, Eqs. 9-12)
-covariance:
-  enabled: true                           # false: every landmark gets fixed_sigma_m
-  window_frames: 10                       # frames, W of Eq. 9
-  min_samples: 3                          # corrections needed before Ψ is used
-  floor_sigma_xy_m: 0.03                  # m, floor of the x / y standard deviation
-  floor_sigma_yaw_rad: 0.003              # rad, floor of the yaw standard deviation
-  initial_sigma_xy_m: 0.5                 # m, used while the window fills
-  initial_sigma_yaw_rad: 0.02             # rad, used while the window fills
-  detection_sigma_m: 0.05                 # m, detector point noise added to Σ_ik
-  fixed_sigma_m: 0.10                     # m, landmark sigma when adjustment is disabled
+  # LaneMapConfig: how the map is turned into DA-LMR points (used when building the LaneMap;
+  # the Localizer takes the DA-LMR parameters of the map it is given, so both always agree).
+  map:
+    dalmr:                                  # DalmrConfig (paper Eq. 6)
+      resample_step_m: 1.0                  # m, resampling step of map and detections
+      delta_angle_weight_m_per_rad: 0.5     # m/rad, w: third coordinate = |Δα| * w
+    min_segment_m: 0.01                     # m, closer consecutive points are duplicates
+    max_points_per_marking: 200000          # points, cap per map marking after resampling
 
-# WindowGraphConfig (paper Eqs. 1-3)
-graph:
-  window_frames: 10                       # frames, N
-  odometry_sigma_translation_m: 0.10      # m, per-frame relative translation σ (ω_t = 1/σ²)
-  odometry_sigma_translation_per_m: 0.005 # m/m, + σ per metre travelled
-  odometry_sigma_yaw_rad: 0.001           # rad, per-frame relative yaw σ (ω_R = 1/(2σ²))
-  initial_sigma_xy_m: 3.0                 # m, prior of the first frame at its odometry pose
-  initial_sigma_yaw_rad: 0.02             # rad, prior of the first frame
-  absolute_prior_sigma_xy_m: 75.0         # m, weak per-frame prior at the odometry pose
-  absolute_prior_sigma_yaw_rad: 0.2       # rad, weak per-frame prior at the odometry yaw
-  motion_prior_sigma_accel_mps2: 0.5      # m/s², motion-smoothness prior; <= 0 disables it
-  point_to_line: true                     # Eq. 1 projected on the marking normal
-  max_landmarks_per_frame: 40             # associations kept per frame (uniform subsample)
-  robust_loss: none                       # none | huber | dcs | gnc_tls (RobustLoss)
-  huber_delta_sigma: 2.0                  # whitened units, Huber threshold
-  dcs_phi: 1.0                            # whitened squared units, DCS Φ
-  gnc_noise_bound_sigma: 3.0              # whitened units, GNC-TLS c̄
-  gnc_max_outer_iterations: 8             # GNC outer iterations (each a bounded solve)
-  gnc_mu_factor: 1.4                      # μ ← μ · factor per outer iteration
-  max_iterations: 6                       # Ceres iterations per solve
-  max_solver_time_s: 0.004                # s, Ceres max_solver_time_in_seconds per solve
+  # SelfTuningConfig (paper Eq. 8): Φ_i = Φ · min(1, S_i / S_min)
+  self_tuning:
+    enabled: true                           # false: static Φ every frame (baselines)
+    s_min_per_m: -0.3                       # 1/m, S_min (< 0), S normalised per metre of step
+    entropy:                                # PseudoEntropyConfig (paper Eq. 7)
+      entropy_step_m: 3.0                   # m, detections resampled at this step for S
 
-# RelocalizationConfig: a confident DC-SAC jump moves the whole window
-relocalization:
-  enabled: true
-  jump_translation_m: 0.5                 # m, |ΔT*| translation that counts as a jump
-  jump_yaw_rad: 0.02                      # rad, |ΔT*| yaw that counts as a jump
-  min_search_fraction: 0.5                # min(1, S_i/S_min) needed: informative scene
-  min_inlier_ratio: 0.5                   # inliers / detection points for a confident jump
+  # DcSacConfig (paper Sec. IV-B)
+  dcsac:
+    search_x_m: 5.0                         # m, Φ x_max (vehicle frame, forward)
+    search_y_m: 5.0                         # m, Φ y_max (vehicle frame, left)
+    search_yaw_rad: 0.2                     # rad, Φ θ_max
+    inlier_threshold_m: 0.3                 # m, τ: DA-LMR distance of inliers / NN radius
+    pair_tolerance_m: 0.3                   # m, distance-compatibility tolerance
+    min_pair_distance_m: 3.0                # m, detection pairs closer than this are not sampled
+    tangent_tolerance_rad: 0.15             # rad, added to θ_max in the tangent test
+    max_hypotheses: 400                     # hypotheses scored per frame (hard bound)
+    map_pairs_per_sample: 6                 # map pairs tried per sampled detection pair
+    max_candidates_per_point: 256           # map candidates kept per detection point
+    score_points: 64                        # detection points in the scoring subset
+    refit_iterations: 4                     # Gauss-Newton iterations of the least-squares refit
+    time_budget_ms: 1.5                     # ms, sampling stops after this (safety net)
 
-# StateConfig: INITIALIZING / TRACKING / DEGRADED / LOST (rule in localizer.hpp)
-state:
-  min_inliers: 15                         # associations below: a bad frame
-  init_frames: 5                          # good frames before TRACKING
-  degrade_after_frames: 5                 # consecutive bad frames -> DEGRADED (full Φ)
-  lost_after_frames: 30                   # consecutive bad frames -> LOST (Φ widened)
-  recover_after_frames: 3                 # consecutive good frames -> TRACKING
-  lost_search_scale: 2.0                  # Φ multiplier while LOST
+  # CovarianceConfig (paper Sec. V, Eqs. 9-12)
+  covariance:
+    enabled: true                           # false: every landmark gets fixed_sigma_m
+    window_frames: 10                       # frames, W of Eq. 9
+    min_samples: 3                          # corrections needed before Ψ is used
+    floor_sigma_xy_m: 0.03                  # m, floor of the x / y standard deviation
+    floor_sigma_yaw_rad: 0.003              # rad, floor of the yaw standard deviation
+    initial_sigma_xy_m: 0.5                 # m, used while the window fills
+    initial_sigma_yaw_rad: 0.02             # rad, used while the window fills
+    detection_sigma_m: 0.05                 # m, detector point noise added to Σ_ik
+    fixed_sigma_m: 0.10                     # m, landmark sigma when adjustment is disabled
 
-# InputConfig: validation and caps of each frame
-input:
-  max_points_per_polyline: 500            # DA-LMR points kept per detection polyline
-  max_points_per_frame: 2000              # DA-LMR points kept per frame
-  max_polylines_per_frame: 200            # polylines beyond are ignored
-  max_detection_range_m: 80.0             # m, farther detection points are dropped
-  max_abs_coordinate_m: 1.0e7             # m, |prior x| or |prior y| above: frame skipped
-  max_prior_jump_m: 100.0                 # m, prior moved more since the last frame: skipped
-  min_segment_m: 0.01                     # m, closer consecutive detection points: duplicates
-  local_map_max_radius_m: 120.0           # m, cap of the local-map query radius
-  use_marking_type: true                  # false: detection types treated as Unknown
+  # WindowGraphConfig (paper Eqs. 1-3)
+  graph:
+    window_frames: 10                       # frames, N
+    odometry_sigma_translation_m: 0.10      # m, per-frame relative translation σ (ω_t = 1/σ²)
+    odometry_sigma_translation_per_m: 0.005 # m/m, + σ per metre travelled
+    odometry_sigma_yaw_rad: 0.001           # rad, per-frame relative yaw σ (ω_R = 1/(2σ²))
+    initial_sigma_xy_m: 3.0                 # m, prior of the first frame at its odometry pose
+    initial_sigma_yaw_rad: 0.02             # rad, prior of the first frame
+    absolute_prior_sigma_xy_m: 75.0         # m, weak per-frame prior at the odometry pose
+    absolute_prior_sigma_yaw_rad: 0.2       # rad, weak per-frame prior at the odometry yaw
+    motion_prior_sigma_accel_mps2: 0.5      # m/s², motion-smoothness prior; <= 0 disables it
+    point_to_line: true                     # Eq. 1 projected on the marking normal
+    max_landmarks_per_frame: 40             # associations kept per frame (uniform subsample)
+    robust_loss: none                       # none | huber | dcs | gnc_tls (RobustLoss)
+    huber_delta_sigma: 2.0                  # whitened units, Huber threshold
+    dcs_phi: 1.0                            # whitened squared units, DCS Φ
+    gnc_noise_bound_sigma: 3.0              # whitened units, GNC-TLS c̄
+    gnc_max_outer_iterations: 8             # GNC outer iterations (each a bounded solve)
+    gnc_mu_factor: 1.4                      # μ ← μ · factor per outer iteration
+    max_iterations: 6                       # Ceres iterations per solve
+    max_solver_time_s: 0.004                # s, Ceres max_solver_time_in_seconds per solve
+
+  # RelocalizationConfig: a confident DC-SAC jump moves the whole window
+  relocalization:
+    enabled: true
+    jump_translation_m: 0.5                 # m, |ΔT*| translation that counts as a jump
+    jump_yaw_rad: 0.02                      # rad, |ΔT*| yaw that counts as a jump
+    min_search_fraction: 0.5                # min(1, S_i/S_min) needed: informative scene
+    min_inlier_ratio: 0.5                   # inliers / detection points for a confident jump
+
+  # StateConfig: INITIALIZING / TRACKING / DEGRADED / LOST (rule in localizer.hpp)
+  state:
+    min_inliers: 15                         # associations below: a bad frame
+    init_frames: 5                          # good frames before TRACKING
+    degrade_after_frames: 5                 # consecutive bad frames -> DEGRADED (full Φ)
+    lost_after_frames: 30                   # consecutive bad frames -> LOST (Φ widened)
+    recover_after_frames: 3                 # consecutive good frames -> TRACKING
+    lost_search_scale: 2.0                  # Φ multiplier while LOST
+
+  # InputConfig: validation and caps of each frame
+  input:
+    max_points_per_polyline: 500            # DA-LMR points kept per detection polyline
+    max_points_per_frame: 2000              # DA-LMR points kept per frame
+    max_polylines_per_frame: 200            # polylines beyond are ignored
+    max_detection_range_m: 80.0             # m, farther detection points are dropped
+    max_abs_coordinate_m: 1.0e7             # m, |prior x| or |prior y| above: frame skipped
+    max_prior_jump_m: 100.0                 # m, prior moved more since the last frame: skipped
+    min_segment_m: 0.01                     # m, closer consecutive detection points: duplicates
+    local_map_max_radius_m: 120.0           # m, cap of the local-map query radius
+    use_marking_type: true                  # false: detection types treated as Unknown

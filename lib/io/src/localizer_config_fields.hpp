@@ -55,6 +55,9 @@ void visitLocalizerFields(core::LocalizerConfig& c, Visitor&& v) {
   v("graph.gnc_noise_bound_sigma", c.graph.gnc_noise_bound_sigma);
   v("graph.gnc_max_outer_iterations", c.graph.gnc_max_outer_iterations);
   v("graph.gnc_mu_factor", c.graph.gnc_mu_factor);
+  v("graph.absolute_prior_sigma_xy_m", c.graph.absolute_prior_sigma_xy_m);
+  v("graph.absolute_prior_sigma_yaw_rad", c.graph.absolute_prior_sigma_yaw_rad);
+  v("graph.motion_prior_sigma_accel_mps2", c.graph.motion_prior_sigma_accel_mps2);
   v("graph.max_iterations", c.graph.max_iterations);
   v("graph.max_solver_time_s", c.graph.max_solver_time_s);
 
@@ -78,6 +81,8 @@ void visitLocalizerFields(core::LocalizerConfig& c, Visitor&& v) {
   v("input.max_abs_coordinate_m", c.input.max_abs_coordinate_m);
   v("input.min_segment_m", c.input.min_segment_m);
   v("input.local_map_max_radius_m", c.input.local_map_max_radius_m);
+  v("input.max_prior_jump_m", c.input.max_prior_jump_m);
+  v("input.use_marking_type", c.input.use_marking_type);
 }
 
 }  // namespace lanegeo::io::detail

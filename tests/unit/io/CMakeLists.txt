@@ -14,3 +14,7 @@ lanegeo_add_gtest(NAME io_unit_tests
   LIBS lanegeo_io
   LABELS unit)
 target_include_directories(io_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+
+# Localizer parameters from YAML (the loader lives in lanegeo_io, the parameters in core).
+lanegeo_add_gtest(NAME test_localizer_config_yaml SOURCES test_localizer_config_yaml.cpp
+                  LIBS lanegeo_io yaml-cpp LABELS unit)

@@ -14,6 +14,8 @@
 #include "lanegeo/eval/localizer_step.hpp"
 #include "lanegeo/eval/results_table.hpp"
 #include "lanegeo/io/io_error.hpp"
+#include "lanegeo/io/tum.hpp"
+#include "lanegeo/eval/trajectory_errors.hpp"
 #include "lanegeo/sim/scenarios.hpp"
 #include "sim_inputs.hpp"
 
@@ -25,7 +27,25 @@ struct EvalOptions {
   std::string methods = "all";
   std::string out_dir;
   std::size_t threads = std::max(1U, std::thread::hardware_concurrency());
+  std::vector<std::string> estimates;  // LABEL=FILE: recorded trajectories (e.g. from replay)
 };
+
+struct RecordedEstimate {
+  std::string label;
+  std::string file;
+};
+
+/// Parses the --estimate LABEL=FILE options.
+std::vector<RecordedEstimate> parseEstimates(const std::vector<std::string>& specs) {
+  std::vector<RecordedEstimate> out;
+  for (const auto& spec : specs) {
+    const auto eq = spec.find('=');
+    if (eq == 0 || eq == std::string::npos || eq + 1 == spec.size())
+      badInput("--estimate '" + spec + "': expected LABEL=FILE");
+    out.push_back({spec.substr(0, eq), spec.substr(eq + 1)});
+  }
+  return out;
+}
 
 [[noreturn]] void badInput(const std::string& message) {
   std::cerr << "lanegeo eval: " << message << "\n";
@@ -91,9 +111,13 @@ LoadedDrive loadDrive(const std::string& spec) {
 
 void runEval(const EvalOptions& o) {
   const std::vector<std::string> methods = parseMethods(o.methods);
+  const std::vector<RecordedEstimate> estimates = parseEstimates(o.estimates);
+  if (!estimates.empty() && o.datasets.size() != 1)
+    badInput("--estimate needs exactly one dataset (the one the trajectory was recorded on)");
   eval::ResultsTable table;
   table.columns.push_back("odometry");
   table.columns.insert(table.columns.end(), methods.begin(), methods.end());
+  for (const auto& e : estimates) table.columns.push_back(e.label);
   const std::filesystem::path out(o.out_dir);
   if (!o.out_dir.empty()) std::filesystem::create_directories(out);
 
@@ -136,7 +160,19 @@ void runEval(const EvalOptions& o) {
         std::cerr << "lanegeo eval: " << d.name << ": " << m.method << ": " << w << "\n";
     }
     std::cerr << "lanegeo eval: " << d.name << ": done in " << result.wall_time_s << " s\n";
-    table.rows.push_back(result.row());
+    eval::DatasetRow row = result.row();
+    // Recorded trajectories (e.g. the poses lanegeo-service returned), scored the same way.
+    for (const auto& e : estimates) {
+      try {
+        row.methods.push_back(eval::summarize(
+            e.label, eval::evaluateTrajectory(io::readTum(e.file), d.groundtruth)));
+      } catch (const io::IoError& err) {
+        badInput(err.what());
+      } catch (const std::invalid_argument& err) {
+        badInput(e.file + ": " + err.what());
+      }
+    }
+    table.rows.push_back(std::move(row));
 
     // 3. The figures.
     if (!o.out_dir.empty()) {
@@ -172,6 +208,8 @@ void addEvalCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--out", opts->out_dir,
                   "Write results.md, results.json, <dataset>.svg, <dataset>_rpe_vs_entropy.svg");
+  cmd->add_option("--estimate", opts->estimates,
+                  "LABEL=FILE: also score a recorded TUM trajectory (one dataset only)");
   cmd->add_option("--threads", opts->threads, "Methods run concurrently")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();

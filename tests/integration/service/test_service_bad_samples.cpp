@@ -53,10 +53,20 @@ class BadSamples : public ::testing::Test {
     if (next_odo_ < odometry_.size()) link_->publishOdometry(odometry_[next_odo_++]);
     return sendFrameOnly(frame, std::chrono::milliseconds(3000));
   }
+  /// true when a pose of the frame's stamp arrived after sending it (within `wait`).
   bool sendFrameOnly(const io::DetectionFrame& frame, std::chrono::milliseconds wait) {
+    const std::size_t before = link_->poses().size();
+    const std::int64_t key = cli::stampKey(frame.stamp);
     link_->publishFrame(frame);
     ++frames_sent_;
-    return link_->poses().waitForKey(cli::stampKey(frame.stamp), wait);
+    const auto deadline = std::chrono::steady_clock::now() + wait;
+    while (std::chrono::steady_clock::now() < deadline) {
+      link_->poses().waitForCount(before + 1, std::chrono::milliseconds(20));
+      for (const auto& e : link_->poses().entries(before)) {
+        if (e.stamp_key == key) return true;
+      }
+    }
+    return false;
   }
   /// Sends good frames [from, to); the number that got their pose.
   std::size_t sendGoodRange(std::size_t from, std::size_t to) {
@@ -121,11 +131,15 @@ TEST_F(BadSamples, ServiceKeepsPublishingAndCountsThem) {
   const auto d = waitForDiagnostics(
       domain_,
       [sent](const auto& m) {
-        return counter(m, "frames_processed") + counter(m, "frames_dropped") >= sent;
+        return counter(m, "frames_processed") + counter(m, "frames_dropped") + 1 >= sent;
       },
       std::chrono::seconds(10));
-  EXPECT_EQ(counter(d, "frames_received"), sent);
-  EXPECT_EQ(counter(d, "frames_processed") + counter(d, "frames_dropped"), sent);
+  // The service's lane_markings reader is best effort: the 2.4 MB sample (1700 UDP
+  // fragments) may be lost on the way; every other frame arrives on loopback.
+  EXPECT_GE(counter(d, "frames_received") + 1, sent);
+  EXPECT_LE(counter(d, "frames_received"), sent);
+  EXPECT_EQ(counter(d, "frames_processed") + counter(d, "frames_dropped"),
+            counter(d, "frames_received"));
   EXPECT_GE(counter(d, "odometry_rejected_nonfinite"), 1U);
   EXPECT_GE(counter(d, "odometry_rejected_out_of_order"), 1U);
   EXPECT_GE(counter(d, "dropped_out_of_order"), 1U);

@@ -26,16 +26,16 @@ class LoadMap : public ::testing::Test {
     fs::copy_file(tmp_ / "ds/map.osm", tmp_ / "outside/good.osm");
     fs::create_symlink(tmp_ / "outside/good.osm", tmp_ / "maps/link.osm");
     std::ofstream(tmp_ / "maps/bad.osm") << "<?xml version=\"1.0\"?>\n<osm version=\"0.6\">\n<node id=\"1\" lat=";
-    // Larger than maps.max_file_mb (1 MB) but otherwise harmless.
+    // Larger than maps.max_file_mb (8 MB; the good map is ~2 MB) but otherwise harmless.
     std::ofstream big(tmp_ / "maps/big.osm");
     const std::string comment(1000, 'x');
     big << "<?xml version=\"1.0\"?>\n<osm version=\"0.6\">\n";
-    for (int i = 0; i < 1500; ++i) big << "<!-- " << comment << " -->\n";
+    for (int i = 0; i < 9000; ++i) big << "<!-- " << comment << " -->\n";
     big << "</osm>\n";
     big.close();
     ServiceConfigSpec spec;
     spec.allowed_dirs = {tmp_ / "maps"};
-    spec.max_file_mb = 1.0;
+    spec.max_file_mb = 8.0;
     writeServiceConfig(tmp_ / "lanegeo.yaml", spec);
     service_ = std::make_unique<ServiceUnderTest>(tmp_ / "lanegeo.yaml", tmp_.path(), domain_);
     ASSERT_TRUE(service_->started()) << service_->log();

@@ -10,9 +10,9 @@ lanegeo_target_warnings(lanegeo_service_test_support)
 set(service_test_deps lanegeo lanegeo-service)
 
 lanegeo_add_gtest(NAME test_service_replay SOURCES test_service_replay.cpp
-                  LIBS lanegeo_service_test_support LABELS slow TIMEOUT 400)
+                  LIBS lanegeo_service_test_support LABELS integration TIMEOUT 300)
 lanegeo_add_gtest(NAME test_service_load_map SOURCES test_service_load_map.cpp
-                  LIBS lanegeo_service_test_support LABELS slow TIMEOUT 300)
+                  LIBS lanegeo_service_test_support LABELS integration TIMEOUT 200)
 # Drives the service with the client's own DDS endpoints (compiled in from clients/src).
 lanegeo_add_gtest(NAME test_service_bad_samples
                   SOURCES test_service_bad_samples.cpp

@@ -71,7 +71,7 @@ localizer:
     max_candidates_per_point: 256           # map candidates kept per detection point
     score_points: 64                        # detection points in the scoring subset
     refit_iterations: 4                     # Gauss-Newton iterations of the least-squares refit
-    time_budget_ms: 1.5                     # ms, sampling stops after this (safety net)
+    time_budget_ms: 20.0                    # ms, sampling stops after this (safety net; max_hypotheses is the bound)
 
   # CovarianceConfig (paper Sec. V, Eqs. 9-12)
   covariance:
@@ -105,7 +105,7 @@ localizer:
     gnc_max_outer_iterations: 8             # GNC outer iterations (each a bounded solve)
     gnc_mu_factor: 1.4                      # μ ← μ · factor per outer iteration
     max_iterations: 6                       # Ceres iterations per solve
-    max_solver_time_s: 0.004                # s, Ceres max_solver_time_in_seconds per solve
+    max_solver_time_s: 0.02                 # s, Ceres max_solver_time_in_seconds per solve (safety net)
 
   # RelocalizationConfig: a confident DC-SAC jump moves the whole window
   relocalization:

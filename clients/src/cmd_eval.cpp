@@ -30,6 +30,11 @@ struct EvalOptions {
   std::vector<std::string> estimates;  // LABEL=FILE: recorded trajectories (e.g. from replay)
 };
 
+[[noreturn]] void badInput(const std::string& message) {
+  std::cerr << "lanegeo eval: " << message << "\n";
+  throw CliExit{2};
+}
+
 struct RecordedEstimate {
   std::string label;
   std::string file;
@@ -45,11 +50,6 @@ std::vector<RecordedEstimate> parseEstimates(const std::vector<std::string>& spe
     out.push_back({spec.substr(0, eq), spec.substr(eq + 1)});
   }
   return out;
-}
-
-[[noreturn]] void badInput(const std::string& message) {
-  std::cerr << "lanegeo eval: " << message << "\n";
-  throw CliExit{2};
 }
 
 std::vector<std::string> parseMethods(const std::string& text) {

@@ -42,7 +42,10 @@ struct DcSacConfig {
   std::size_t max_candidates_per_point = 256;  // map candidates kept per detection point
   std::size_t score_points = 64;           // detection points in the scoring subset
   std::size_t refit_iterations = 4;        // Gauss-Newton iterations of the refit
-  double time_budget_ms = 1.5;             // stop sampling after this (ms); safety net
+  // Stop sampling after this (ms). A safety net for a 10 Hz loop, not the working bound:
+  // max_hypotheses is, so results do not depend on how busy the machine is (a 1.5 ms
+  // budget made two replays of the same drive differ by metres under load).
+  double time_budget_ms = 20.0;
   SearchArea maxArea() const { return {search_x_m, search_y_m, search_yaw_rad}; }
 };
 

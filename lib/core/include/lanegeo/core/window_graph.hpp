@@ -53,7 +53,9 @@ struct WindowGraphConfig {
   std::size_t gnc_max_outer_iterations = 8;
   double gnc_mu_factor = 1.4;                  // μ ← μ · factor per outer iteration
   int max_iterations = 6;                      // Ceres iterations per solve
-  double max_solver_time_s = 0.004;            // Ceres time limit per solve (s)
+  // Ceres time limit per solve (s): a safety net; max_iterations is the working bound, so
+  // the solution does not depend on the machine's load.
+  double max_solver_time_s = 0.02;
 };
 
 /// One associated detection point as the graph sees it.

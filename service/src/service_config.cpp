@@ -10,6 +10,7 @@
 #include "lanegeo/dds/topics.hpp"
 #include "lanegeo/io/io_error.hpp"
 #include "lanegeo/io/localizer_config_yaml.hpp"
+#include "lanegeo/io/yaml_file.hpp"
 
 namespace lanegeo::service {
 
@@ -136,15 +137,7 @@ void readMaps(Section s, MapsConfig& m) {
 }  // namespace
 
 ServiceConfig loadServiceConfig(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw IoError(path, "", "cannot read the file");
-  } catch (const YAML::ParserException& e) {
-    throw IoError(path, static_cast<std::size_t>(e.mark.line) + 1, "", e.msg);
-  }
-  if (!root.IsMap()) throw IoError(path, "", "expected a YAML map at the top level");
+  const YAML::Node root = io::loadYamlMapFile(path);
   for (const auto& kv : root) {
     const std::string& k = kv.first.Scalar();
     if (k != "service" && k != "maps" && k != "localizer") {

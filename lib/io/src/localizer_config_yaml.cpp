@@ -9,6 +9,7 @@
 #include <type_traits>
 
 #include "lanegeo/io/io_error.hpp"
+#include "lanegeo/io/yaml_file.hpp"
 #include "localizer_config_fields.hpp"
 
 namespace lanegeo::io {
@@ -122,6 +123,11 @@ core::LocalizerConfig localizerConfigFromYaml(const YAML::Node& localizer,
 
 core::LocalizerConfig loadLocalizerConfig(const std::string& path,
                                           const std::string& preset_override) {
+  const YAML::Node root = loadYamlMapFile(path);
+  return localizerConfigFromYaml(root["localizer"], path, preset_override);
+}
+
+YAML::Node loadYamlMapFile(const std::string& path) {
   YAML::Node root;
   try {
     root = YAML::LoadFile(path);
@@ -131,7 +137,7 @@ core::LocalizerConfig loadLocalizerConfig(const std::string& path,
     throw IoError(path, static_cast<std::size_t>(e.mark.line) + 1, "", e.msg);
   }
   if (!root.IsMap()) throw IoError(path, "", "expected a YAML map at the top level");
-  return localizerConfigFromYaml(root["localizer"], path, preset_override);
+  return root;
 }
 
 std::vector<std::string> localizerConfigKeys() {

@@ -47,8 +47,12 @@ std::string replyTopicName(const std::string& ns, const std::string& service) {
   return "rr" + ns + "/" + service + "Reply";
 }
 
-fdds::DataReaderQos readerQos(Reliability reliability, int depth) {
-  fdds::DataReaderQos q = fdds::DATAREADER_QOS_DEFAULT;
+namespace {
+
+/// What readers and writers of the interface share: reliability, KEEP_LAST depth,
+/// VOLATILE, and rmw_fastrtps's realloc memory policy (unbounded sequences of any size).
+template <class Qos>
+Qos interfaceQos(Qos q, Reliability reliability, int depth) {
   q.reliability().kind = reliability == Reliability::Reliable ? fdds::RELIABLE_RELIABILITY_QOS
                                                               : fdds::BEST_EFFORT_RELIABILITY_QOS;
   q.durability().kind = fdds::VOLATILE_DURABILITY_QOS;
@@ -59,15 +63,15 @@ fdds::DataReaderQos readerQos(Reliability reliability, int depth) {
   return q;
 }
 
+}  // namespace
+
+fdds::DataReaderQos readerQos(Reliability reliability, int depth) {
+  return interfaceQos(fdds::DataReaderQos(fdds::DATAREADER_QOS_DEFAULT), reliability, depth);
+}
+
 fdds::DataWriterQos writerQos(Reliability reliability, int depth) {
-  fdds::DataWriterQos q = fdds::DATAWRITER_QOS_DEFAULT;
-  q.reliability().kind = reliability == Reliability::Reliable ? fdds::RELIABLE_RELIABILITY_QOS
-                                                              : fdds::BEST_EFFORT_RELIABILITY_QOS;
-  q.durability().kind = fdds::VOLATILE_DURABILITY_QOS;
-  q.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
-  q.history().depth = depth;
-  q.endpoint().history_memory_policy =
-      eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
+  fdds::DataWriterQos q =
+      interfaceQos(fdds::DataWriterQos(fdds::DATAWRITER_QOS_DEFAULT), reliability, depth);
   // Large samples (thousands of points) are fragmented; asynchronous publication keeps
   // write() from blocking the caller on the socket, as rmw_fastrtps does.
   q.publish_mode().kind = fdds::ASYNCHRONOUS_PUBLISH_MODE;

@@ -9,6 +9,7 @@
 #include "geometry_msgs/msg/PoseWithCovarianceStampedPubSubTypes.h"
 #include "lanegeo/dds/convert.hpp"
 #include "lanegeo/dds/participant.hpp"
+#include "lanegeo/dds/topics.hpp"
 #include "lanegeo/dds/wait.hpp"
 #include "lanegeo_msgs/msg/LaneMarkingArrayPubSubTypes.h"
 
@@ -40,12 +41,8 @@ io::DetectionFrame generatedDetections() {
 template <class PubSubType, class Msg>
 double roundTripMs(dds::Participant& tx, dds::Participant& rx, const std::string& topic,
                    Msg sent, Msg& received) {
-  fdds::DataWriterQos wqos = fdds::DATAWRITER_QOS_DEFAULT;
-  wqos.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
-  fdds::DataReaderQos rqos = fdds::DATAREADER_QOS_DEFAULT;
-  rqos.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
-  auto& reader = rx.createReader(rx.topic<PubSubType>(topic), rqos);
-  auto& writer = tx.createWriter(tx.topic<PubSubType>(topic), wqos);
+  auto& reader = rx.createReader(rx.topic<PubSubType>(topic), dds::readerQos(dds::Reliability::Reliable, 10));
+  auto& writer = tx.createWriter(tx.topic<PubSubType>(topic), dds::writerQos(dds::Reliability::Reliable, 10));
   if (!dds::waitForMatch(writer, 1, kTimeout) || !dds::waitForMatch(reader, 1, kTimeout)) {
     throw std::runtime_error(topic + ": no reader matched within 10 s (discovery failed)");
   }

@@ -5,6 +5,7 @@
 #include "dds_test_support.hpp"
 #include "geometry_msgs/msg/PoseWithCovarianceStampedPubSubTypes.h"
 #include "lanegeo/dds/participant.hpp"
+#include "lanegeo/dds/topics.hpp"
 #include "lanegeo_msgs/msg/LaneMarkingArrayPubSubTypes.h"
 
 namespace {
@@ -29,12 +30,11 @@ class DdsRoundTrip : public ::testing::Test {
   Msg roundTrip(const std::string& topic_name, const Msg& sent) {
     Participant tx(options("roundtrip_tx"));
     Participant rx(options("roundtrip_rx"));
-    fdds::DataReaderQos rqos = fdds::DATAREADER_QOS_DEFAULT;
-    rqos.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
-    fdds::DataWriterQos wqos = fdds::DATAWRITER_QOS_DEFAULT;
-    wqos.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
-    auto& reader = rx.createReader(rx.topic<PubSubType>(topic_name), rqos);
-    auto& writer = tx.createWriter(tx.topic<PubSubType>(topic_name), wqos);
+    using lanegeo::dds::Reliability;
+    auto& reader = rx.createReader(rx.topic<PubSubType>(topic_name),
+                                   lanegeo::dds::readerQos(Reliability::Reliable, 10));
+    auto& writer = tx.createWriter(tx.topic<PubSubType>(topic_name),
+                                   lanegeo::dds::writerQos(Reliability::Reliable, 10));
     EXPECT_TRUE(lanegeo::test::waitForMatch(writer, 1)) << "no reader matched on " << topic_name;
     Msg copy = sent;
     EXPECT_EQ(writer.write(&copy), true);

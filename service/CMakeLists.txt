@@ -5,9 +5,9 @@ add_library(lanegeo_dds STATIC
   dds/src/convert.cpp
   dds/src/topics.cpp
 )
-target_include_directories(lanegeo_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/dds/include
-                                              ${PROJECT_SOURCE_DIR}/lib/io/include)
-target_link_libraries(lanegeo_dds PUBLIC lanegeo_msgs_idl lanegeo_core fastrtps fastcdr)
+target_include_directories(lanegeo_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/dds/include)
+# lanegeo_io for io::DetectionFrame, the type detections are converted to.
+target_link_libraries(lanegeo_dds PUBLIC lanegeo_msgs_idl lanegeo_core lanegeo_io fastrtps fastcdr)
 target_compile_definitions(lanegeo_dds PRIVATE
   LANEGEO_SOURCE_PROFILE="${PROJECT_SOURCE_DIR}/config/fastdds/loopback.xml")
 lanegeo_target_warnings(lanegeo_dds)

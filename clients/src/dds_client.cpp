@@ -27,16 +27,23 @@ std::string serviceTopic(const DdsClientOptions& o, const std::string& name) {
   return dds::topicName(dds::normaliseNamespace(o.ros_namespace), name);
 }
 
-nav_msgs::msg::Odometry toOdometryMsg(const core::StampedPose& pose) {
+nav_msgs::msg::Odometry toOdometryMsg(const io::TumRecord& r) {
   nav_msgs::msg::Odometry msg;
-  msg.header().stamp(dds::toTimeMsg(pose.stamp));
+  msg.header().stamp(dds::toTimeMsg(r.stamp));
   msg.header().frame_id("map");
   msg.child_frame_id("base_link");
-  msg.pose().pose().position().x(pose.pose.x);
-  msg.pose().pose().position().y(pose.pose.y);
-  msg.pose().pose().position().z(0.0);
-  msg.pose().pose().orientation(dds::yawToQuaternion(pose.pose.yaw));
+  msg.pose().pose().position().x(r.x);
+  msg.pose().pose().position().y(r.y);
+  msg.pose().pose().position().z(r.z);
+  msg.pose().pose().orientation().x(r.qx);
+  msg.pose().pose().orientation().y(r.qy);
+  msg.pose().pose().orientation().z(r.qz);
+  msg.pose().pose().orientation().w(r.qw);
   return msg;
+}
+
+nav_msgs::msg::Odometry toOdometryMsg(const core::StampedPose& pose) {
+  return toOdometryMsg(io::tumRecordOf(pose));
 }
 
 std::int64_t stampKey(const builtin_interfaces::msg::Time& t) {

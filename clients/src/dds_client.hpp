@@ -9,6 +9,7 @@
 
 #include "lanegeo/core/se2.hpp"
 #include "lanegeo/dds/participant.hpp"
+#include "lanegeo/io/tum.hpp"
 #include "nav_msgs/msg/Odometry.h"
 
 namespace lanegeo::cli {
@@ -33,6 +34,9 @@ std::string serviceTopic(const DdsClientOptions& options, const std::string& nam
 /// nav_msgs/Odometry of a planar prior pose: header (stamp, frame "map"), child frame
 /// "base_link", pose.pose from (x, y, yaw); twist and covariances zero.
 nav_msgs::msg::Odometry toOdometryMsg(const core::StampedPose& pose);
+/// The same for a TUM record, its position and quaternion sent unchanged (no yaw round
+/// trip), so the service converts exactly what `lanegeo run` reads from the file.
+nav_msgs::msg::Odometry toOdometryMsg(const io::TumRecord& record);
 
 /// Nanoseconds since the epoch of a message stamp: the key that pairs a detection frame
 /// with the pose and status the service publishes for it (same stamp, to the nanosecond).

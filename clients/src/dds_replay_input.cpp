@@ -15,7 +15,8 @@ ReplayInput openReplayInput(const std::string& spec) {
     auto drive = std::make_shared<sim::SimulatedDrive>(
         sim::simulateScenario(scenario->scenario, scenario->seed));
     input.name = spec;
-    input.odometry = drive->odometry;
+    input.odometry.reserve(drive->odometry.size());
+    for (const auto& pose : drive->odometry) input.odometry.push_back(io::tumRecordOf(pose));
     auto index = std::make_shared<std::size_t>(0);
     input.next_frame = [drive, index](io::DetectionFrame& frame) {
       if (*index >= drive->detections.size()) return false;
@@ -26,7 +27,7 @@ ReplayInput openReplayInput(const std::string& spec) {
   }
   const io::Dataset dataset = io::openDataset(spec);
   input.name = dataset.info.name;
-  input.odometry = io::readTum(dataset.odometry_path);
+  input.odometry = io::readTumRecords(dataset.odometry_path);
   auto reader = std::make_shared<io::DetectionReader>(io::openDetections(dataset));
   input.next_frame = [reader](io::DetectionFrame& frame) { return reader->next(frame); };
   return input;

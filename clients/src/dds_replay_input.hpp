@@ -9,12 +9,13 @@
 
 #include "lanegeo/core/se2.hpp"
 #include "lanegeo/io/detection_frame.hpp"
+#include "lanegeo/io/tum.hpp"
 
 namespace lanegeo::cli {
 
 struct ReplayInput {
   std::string name;                          // dataset name or the sim spec
-  std::vector<core::StampedPose> odometry;   // the prior, time-ordered
+  std::vector<io::TumRecord> odometry;       // the prior, time-ordered, as read
   std::function<bool(io::DetectionFrame&)> next_frame;  // false at the end
 };
 

@@ -58,7 +58,11 @@ void ServiceLink::waitForService(std::chrono::milliseconds timeout) {
 }
 
 bool ServiceLink::publishOdometry(const core::StampedPose& pose) {
-  nav_msgs::msg::Odometry msg = toOdometryMsg(pose);
+  return publishOdometry(io::tumRecordOf(pose));
+}
+
+bool ServiceLink::publishOdometry(const io::TumRecord& record) {
+  nav_msgs::msg::Odometry msg = toOdometryMsg(record);
   return odometry_writer_->write(&msg);
 }
 

@@ -33,6 +33,7 @@ class ServiceLink {
 
   /// false when the write failed (DDS error); the sample is then not sent.
   bool publishOdometry(const core::StampedPose& pose);
+  bool publishOdometry(const io::TumRecord& record);  // position and quaternion unchanged
   bool publishFrame(const io::DetectionFrame& frame);
 
   SampleInbox<PoseMsg>& poses() { return poses_; }

@@ -13,13 +13,38 @@ double yawFromQuaternion(double qx, double qy, double qz, double qw) {
   // Yaw of the ZYX Euler decomposition: atan2(2 (w z + x y), 1 - 2 (y^2 + z^2)), written
   // with the squared norm so a non-unit quaternion gives the same angle.
   const double n2 = qx * qx + qy * qy + qz * qz + qw * qw;
-  return std::atan2(2.0 * (qw * qz + qx * qy), n2 - 2.0 * (qy * qy + qz * qz));
+  return core::normalizeAngle(std::atan2(2.0 * (qw * qz + qx * qy), n2 - 2.0 * (qy * qy + qz * qz)));
+}
+
+core::StampedPose planarPose(const TumRecord& r) {
+  core::StampedPose pose;
+  pose.stamp = r.stamp;
+  pose.pose = {r.x, r.y, yawFromQuaternion(r.qx, r.qy, r.qz, r.qw)};
+  return pose;
+}
+
+TumRecord tumRecordOf(const core::StampedPose& pose) {
+  TumRecord r;
+  r.stamp = pose.stamp;
+  r.x = pose.pose.x;
+  r.y = pose.pose.y;
+  r.qz = std::sin(0.5 * pose.pose.yaw);
+  r.qw = std::cos(0.5 * pose.pose.yaw);
+  return r;
 }
 
 std::vector<core::StampedPose> readTum(const std::string& path) {
+  std::vector<core::StampedPose> poses;
+  const std::vector<TumRecord> records = readTumRecords(path);
+  poses.reserve(records.size());
+  for (const TumRecord& r : records) poses.push_back(planarPose(r));
+  return poses;
+}
+
+std::vector<TumRecord> readTumRecords(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw IoError(path, "", "cannot open the file");
-  std::vector<core::StampedPose> poses;
+  std::vector<TumRecord> poses;
   std::string line;
   std::size_t line_number = 0;
   static const char* const kFields[8] = {"timestamp", "x", "y", "z", "qx", "qy", "qz", "qw"};
@@ -51,10 +76,8 @@ std::vector<core::StampedPose> readTum(const std::string& path) {
       throw IoError(path, line_number, "timestamp",
                     "not after the previous line's (stamps must increase)");
     }
-    core::StampedPose pose;
-    pose.stamp = values[0];
-    pose.pose = {values[1], values[2], yawFromQuaternion(values[4], values[5], values[6], values[7])};
-    poses.push_back(pose);
+    poses.push_back({values[0], values[1], values[2], values[3], values[4], values[5], values[6],
+                     values[7]});
   }
   if (in.bad()) throw IoError(path, "", "read error");
   return poses;

@@ -1,8 +1,12 @@
 #include "lanegeo/dds/convert.hpp"
 
+#include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <stdexcept>
+
+#include "lanegeo/io/tum.hpp"
 
 namespace lanegeo::dds {
 
@@ -12,7 +16,7 @@ namespace {
 constexpr int kRosIndex[3] = {0, 1, 5};
 
 core::Pose2 planarPose(const geometry_msgs::msg::Pose& p) {
-  return {p.position().x(), p.position().y(), core::normalizeAngle(quaternionToYaw(p.orientation()))};
+  return {p.position().x(), p.position().y(), quaternionToYaw(p.orientation())};
 }
 
 }  // namespace
@@ -36,7 +40,25 @@ builtin_interfaces::msg::Time toTimeMsg(double stamp_s) {
 }
 
 double fromTimeMsg(const builtin_interfaces::msg::Time& t) {
-  return static_cast<double>(t.sec()) + static_cast<double>(t.nanosec()) * 1e-9;
+  // The double nearest to sec + nanosec / 1e9, correctly rounded: written as decimal text
+  // and parsed, the way the dataset readers parse a stamp. A stamp read from text with up to
+  // 9 decimals ("12.300000000") so comes back as the very double `lanegeo run` reads; plain
+  // floating-point arithmetic is off by one ulp for some stamps.
+  // nanosec >= 1e9 (not normalised by the sender) carries into the seconds.
+  std::int64_t sec = static_cast<std::int64_t>(t.sec()) + t.nanosec() / 1000000000U;
+  std::int64_t nsec = t.nanosec() % 1000000000U;
+  const bool negative = sec < 0;
+  if (negative && nsec > 0) {  // -2 s + 0.5 s = -(1 s + 0.5 s)
+    sec += 1;
+    nsec = 1000000000 - nsec;
+  }
+  char text[40];
+  const int n = std::snprintf(text, sizeof text, "%s%lld.%09lld", negative ? "-" : "",
+                              static_cast<long long>(negative ? -sec : sec),
+                              static_cast<long long>(nsec));
+  double value = 0.0;
+  std::from_chars(text, text + n, value);
+  return value;
 }
 
 geometry_msgs::msg::Quaternion yawToQuaternion(double yaw_rad) {
@@ -49,9 +71,8 @@ geometry_msgs::msg::Quaternion yawToQuaternion(double yaw_rad) {
 }
 
 double quaternionToYaw(const geometry_msgs::msg::Quaternion& q) {
-  // Yaw of the ZYX Euler decomposition.
-  return std::atan2(2.0 * (q.w() * q.z() + q.x() * q.y()),
-                    1.0 - 2.0 * (q.y() * q.y() + q.z() * q.z()));
+  // The TUM reader's conversion, so an offline run and the service agree to the bit.
+  return io::yawFromQuaternion(q.x(), q.y(), q.z(), q.w());
 }
 
 lanegeo_msgs::msg::LaneMarkingArray toMsg(const io::DetectionFrame& frame) {

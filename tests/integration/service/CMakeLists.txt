@@ -11,15 +11,6 @@ set(service_test_deps lanegeo lanegeo-service)
 
 lanegeo_add_gtest(NAME test_service_replay SOURCES test_service_replay.cpp
                   LIBS lanegeo_service_test_support LABELS integration TIMEOUT 300)
-# The 1 mm equality of replay and offline run is not reached yet (2.5 cm at one frame of
-# the rural drive, decaying over the next ~10 frames; each path alone is deterministic):
-# it runs under the label `targets` (make test-targets), the rest of the file in the suite.
-set_tests_properties(test_service_replay PROPERTIES
-  ENVIRONMENT_MODIFICATION "GTEST_FILTER=set:-ServiceReplay.SameTrajectoryAsOfflineRun*")
-add_test(NAME test_service_replay_equality COMMAND test_service_replay
-         --gtest_filter=ServiceReplay.SameTrajectoryAsOfflineRun*)
-set_tests_properties(test_service_replay_equality PROPERTIES LABELS "integration;targets"
-  TIMEOUT 300 ENVIRONMENT "LANEGEO_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 lanegeo_add_gtest(NAME test_service_load_map SOURCES test_service_load_map.cpp
                   LIBS lanegeo_service_test_support LABELS integration TIMEOUT 200)
 # Drives the service with the client's own DDS endpoints (compiled in from clients/src).

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <regex>
 #include <set>
 #include <thread>
@@ -92,6 +93,7 @@ TEST(ServiceReplay, SameTrajectoryAsOfflineRunAndEveryFrameAccountedFor) {
   EXPECT_EQ(dds_poses.size(), run_poses.size());
   std::size_t matched = 0;
   const double worst = maxPositionDifference(dds_poses, run_poses, &matched);
+  std::cout << "replay vs run: " << matched << " poses, largest difference " << worst << " m\n";
   EXPECT_EQ(matched, run_poses.size());
   EXPECT_LE(worst, 1e-3) << "largest |p_dds - p_run| over " << matched << " poses";
   EXPECT_EQ(service.process().terminate(), std::optional<int>(0)) << service.log();

@@ -2,8 +2,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
 
 #include "lanegeo/dds/convert.hpp"
+#include "lanegeo/io/tum.hpp"
 
 namespace {
 
@@ -20,6 +24,25 @@ TEST(Convert, TimeSplitsIntoFlooredSecondsAndNanoseconds) {
   EXPECT_EQ(t.sec(), 3);
   EXPECT_EQ(t.nanosec(), 0U);
   EXPECT_DOUBLE_EQ(dds::fromTimeMsg(dds::toTimeMsg(12.125)), 12.125);
+  EXPECT_EQ(dds::fromTimeMsg(dds::toTimeMsg(-1.5)), -1.5);
+  builtin_interfaces::msg::Time carry;  // nanosec not normalised: 1 s + 1.25e9 ns
+  carry.sec(1);
+  carry.nanosec(1250000000U);
+  EXPECT_EQ(dds::fromTimeMsg(carry), 2.25);
+}
+
+TEST(Convert, StampsReadFromNineDecimalTextComeBackAsTheSameDouble) {
+  // A replay sends the stamps `lanegeo run` parses from text ("%.9f"); the service must get
+  // the same doubles back, to the bit, for small (simulated) and epoch stamps alike.
+  for (const double base : {0.0, 1000.0, 1700000000.0}) {
+    for (int k = 0; k < 36000; k += 7) {  // one hour at 10 Hz, every 7th frame
+      char text[64];
+      std::snprintf(text, sizeof text, "%.9f", base + 0.1 * k + 1e-9 * (k % 1000));
+      const double s = std::strtod(text, nullptr);
+      const double back = dds::fromTimeMsg(dds::toTimeMsg(s));
+      ASSERT_EQ(std::memcmp(&back, &s, sizeof s), 0) << text << " came back as " << back;
+    }
+  }
 }
 
 TEST(Convert, TimeRejectsNonFiniteAndOutOfRangeStamps) {
@@ -33,6 +56,13 @@ TEST(Convert, YawQuaternionRoundTripKeepsTheSign) {
     const auto q = dds::yawToQuaternion(yaw);
     EXPECT_NEAR(dds::quaternionToYaw(q), yaw, 1e-12) << yaw;
   }
+  // The service's conversion is the TUM reader's, bit for bit (a non-unit quaternion too).
+  geometry_msgs::msg::Quaternion odd;
+  odd.x(0.01);
+  odd.y(-0.02);
+  odd.z(0.412345678);
+  odd.w(0.9);
+  EXPECT_EQ(dds::quaternionToYaw(odd), io::yawFromQuaternion(0.01, -0.02, 0.412345678, 0.9));
   const auto q = dds::yawToQuaternion(M_PI / 2);  // (0, 0, sin 45°, cos 45°)
   EXPECT_NEAR(q.z(), std::sqrt(0.5), 1e-15);
   EXPECT_NEAR(q.w(), std::sqrt(0.5), 1e-15);

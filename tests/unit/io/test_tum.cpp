@@ -42,6 +42,37 @@ TEST(Tum, ReadsCommentsBlankLinesAndPoses) {
   EXPECT_NEAR(std::abs(poses[1].pose.yaw), kPi, 1e-12);
 }
 
+TEST(Tum, RecordsKeepEveryFieldAsWrittenAndGiveTheSamePlanarPoses) {
+  TempDir dir;
+  const std::string path = writeFile(dir.file("t.tum"),
+                                     "12.300000000 1.5 -2.25 0.3 0.1 0.2 0.3 0.9\n"
+                                     "12.400000000 2.5 -2.25 0 0 0 -1 0\n");
+  const auto records = readTumRecords(path);
+  ASSERT_EQ(records.size(), 2U);
+  const TumRecord& r = records[0];
+  EXPECT_EQ(r.stamp, 12.3);
+  EXPECT_EQ(r.x, 1.5);
+  EXPECT_EQ(r.y, -2.25);
+  EXPECT_EQ(r.z, 0.3);
+  EXPECT_EQ(r.qx, 0.1);
+  EXPECT_EQ(r.qy, 0.2);
+  EXPECT_EQ(r.qz, 0.3);
+  EXPECT_EQ(r.qw, 0.9);
+  const auto poses = readTum(path);
+  ASSERT_EQ(poses.size(), 2U);
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_EQ(planarPose(records[i]).pose.yaw, poses[i].pose.yaw);
+    EXPECT_EQ(planarPose(records[i]).stamp, poses[i].stamp);
+  }
+  // (0, 0, -1, 0) is a half turn: atan2(-0, -1) = -pi, reported as +pi (range (-pi, pi]).
+  EXPECT_EQ(poses[1].pose.yaw, kPi);
+  // tumRecordOf writes the half-angle quaternion of the yaw, z = 0.
+  const TumRecord w = tumRecordOf({5.0, {1.0, 2.0, kPi / 3.0}});
+  EXPECT_EQ(w.z, 0.0);
+  EXPECT_NEAR(w.qz, 0.5, 1e-15);
+  EXPECT_NEAR(w.qw, std::sqrt(3.0) / 2.0, 1e-15);
+}
+
 TEST(Tum, WriterRoundTrip) {
   TempDir dir;
   std::vector<core::StampedPose> poses;

@@ -11,13 +11,28 @@
 
 namespace lanegeo::io {
 
+/// One line of a TUM file as written: stamp (s), position (m), orientation quaternion.
+/// Kept whole by the DDS replay so the service receives exactly what `lanegeo run` reads.
+struct TumRecord {
+  double stamp = 0.0;
+  double x = 0.0, y = 0.0, z = 0.0;
+  double qx = 0.0, qy = 0.0, qz = 0.0, qw = 1.0;
+};
+
 /// Reads a whole trajectory (a 1-hour drive at 10 Hz is 36000 poses, ~1 MB). Throws IoError
 /// "<file>:<line>: ..." for a bad line: wrong field count, bad or non-finite number,
 /// quaternion of zero norm, stamps not strictly increasing.
+std::vector<TumRecord> readTumRecords(const std::string& path);
+/// readTumRecords, each record as a planar pose (planarPose).
 std::vector<core::StampedPose> readTum(const std::string& path);
 
-/// Yaw (rad) of the rotation given by a quaternion (need not be unit, must be non-zero).
+/// Yaw (rad, in (-pi, pi]) of the rotation given by a quaternion (need not be unit, must
+/// be non-zero). The one conversion used by the TUM reader and the DDS service alike.
 double yawFromQuaternion(double qx, double qy, double qz, double qw);
+/// The planar pose of a record: x, y and yawFromQuaternion (z is ignored).
+core::StampedPose planarPose(const TumRecord& r);
+/// The record of a planar pose: z = 0, quaternion (0, 0, sin(yaw/2), cos(yaw/2)).
+TumRecord tumRecordOf(const core::StampedPose& pose);
 
 /// Streaming writer: one pose a line, 9 fractional digits for the stamp, 6 for metres.
 class TumWriter {

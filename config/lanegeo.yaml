@@ -49,6 +49,8 @@ localizer:
       delta_angle_weight_m_per_rad: 0.5     # m/rad, w: third coordinate = |Δα| * w
     min_segment_m: 0.01                     # m, closer consecutive points are duplicates
     max_points_per_marking: 200000          # points, cap per map marking after resampling
+    end_join_radius_m: 0.3                  # m, another marking this close to an end: not a free end
+    max_dash_length_m: 15.0                 # m, dashed ends count only where the map draws single dashes (median and own length at most this)
 
   # SelfTuningConfig (paper Eq. 8): Φ_i = Φ · min(1, S_i / S_min)
   self_tuning:
@@ -95,7 +97,7 @@ localizer:
     initial_sigma_yaw_rad: 0.02             # rad, prior of the first frame
     absolute_prior_sigma_xy_m: 75.0         # m, weak per-frame prior at the odometry pose
     absolute_prior_sigma_yaw_rad: 0.2       # rad, weak per-frame prior at the odometry yaw
-    motion_prior_sigma_accel_mps2: 0.5      # m/s², motion-smoothness prior; <= 0 disables it
+    motion_prior_sigma_accel_mps2: 1.0      # m/s², motion-smoothness prior; <= 0 disables it
     point_to_line: true                     # Eq. 1 projected on the marking normal
     max_landmarks_per_frame: 40             # associations kept per frame (uniform subsample)
     robust_loss: none                       # none | huber | dcs | gnc_tls (RobustLoss)
@@ -106,6 +108,18 @@ localizer:
     gnc_mu_factor: 1.4                      # μ ← μ · factor per outer iteration
     max_iterations: 6                       # Ceres iterations per solve
     max_solver_time_s: 0.02                 # s, Ceres max_solver_time_in_seconds per solve (safety net)
+
+  # MarkingEndConfig: ends of paint (dashes, stop lines, lines at junction mouths) matched
+  # to the map's free ends, point-to-point landmarks along the road (marking_ends.hpp)
+  ends:
+    enabled: true
+    match_radius_m: 2.0                     # m, detected end to map end at the DC-SAC pose
+    ambiguity_margin_m: 0.5                 # m, a second candidate this much farther: ambiguous, unused
+    edge_margin_m: 1.0                      # m, ends this close to the frame's extent are view cuts
+    min_polyline_length_m: 1.0              # m, shorter detection polylines give no ends
+    min_direction_cos: 0.8                  # cos of the largest angle between outward directions
+    max_per_frame: 32                       # end landmarks per frame, at most
+    require_known_type: true                # detections of unknown type give no ends
 
   # RelocalizationConfig: a confident DC-SAC jump moves the whole window
   relocalization:

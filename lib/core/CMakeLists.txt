@@ -6,6 +6,7 @@ add_library(lanegeo_core
   src/estimate.cpp
   src/lane_map.cpp
   src/local_map.cpp
+  src/marking_ends.cpp
   src/localizer.cpp
   src/localizer_config.cpp
   src/polyline.cpp

@@ -1,5 +1,6 @@
 #include "lanegeo/core/lane_map.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <nanoflann.hpp>
 #include <stdexcept>
@@ -43,8 +44,13 @@ LaneMap::LaneMap(const std::vector<MapMarking>& markings, const LaneMapConfig& c
     throw std::invalid_argument("LaneMap: dalmr.delta_angle_weight_m_per_rad must be >= 0");
   if (!(config.min_segment_m >= 0.0))
     throw std::invalid_argument("LaneMap: min_segment_m must be >= 0");
+  if (!(config.end_join_radius_m >= 0.0) || !std::isfinite(config.end_join_radius_m))
+    throw std::invalid_argument("LaneMap: end_join_radius_m must be finite and >= 0");
+  if (!(config.max_dash_length_m >= 0.0) || !std::isfinite(config.max_dash_length_m))
+    throw std::invalid_argument("LaneMap: max_dash_length_m must be finite and >= 0");
   if (config.max_points_per_marking < 2)
     throw std::invalid_argument("LaneMap: max_points_per_marking must be >= 2");
+  std::vector<double> dashed_lengths;
   for (const MapMarking& m : markings) {
     const CleanedPolyline clean = cleanPolyline(m.points, config.min_segment_m);
     if (clean.dropped_non_finite > 0)
@@ -60,6 +66,13 @@ LaneMap::LaneMap(const std::vector<MapMarking>& markings, const LaneMapConfig& c
     if (pts.size() >= config.max_points_per_marking)
       warnings_.push_back("marking " + std::to_string(m.id) + ": cut at max_points_per_marking");
     markings_.push_back({m.id, m.type, points_.size(), pts.size()});
+    const Polyline2& cp = clean.points;
+    double length = 0.0;
+    for (std::size_t k = 1; k < cp.size(); ++k) length += (cp[k] - cp[k - 1]).norm();
+    if (m.type == MarkingType::Dashed) dashed_lengths.push_back(length);
+    const bool paint_ends = m.type != MarkingType::Dashed || length <= config.max_dash_length_m;
+    ends_.push_back({MapEnd{cp.front(), (cp[0] - cp[1]).normalized(), paint_ends},
+                     MapEnd{cp.back(), (cp.back() - cp[cp.size() - 2]).normalized(), paint_ends}});
     points_.insert(points_.end(), pts.begin(), pts.end());
   }
   if (points_.size() >= static_cast<std::size_t>(UINT32_MAX))
@@ -68,6 +81,35 @@ LaneMap::LaneMap(const std::vector<MapMarking>& markings, const LaneMapConfig& c
   index_->tree = std::make_unique<KdTree>(2, index_->adaptor,
                                           nanoflann::KDTreeSingleIndexAdaptorParams(16));
   if (!points_.empty()) index_->tree->buildIndex();
+  if (!dashed_lengths.empty()) {  // dashed lines drawn whole: none of their ends is paint
+    auto mid = dashed_lengths.begin() + static_cast<std::ptrdiff_t>(dashed_lengths.size() / 2);
+    std::nth_element(dashed_lengths.begin(), mid, dashed_lengths.end());
+    if (*mid > config.max_dash_length_m) {
+      for (std::size_t k = 0; k < markings_.size(); ++k) {
+        if (markings_[k].type == MarkingType::Dashed) ends_[k][0].free = ends_[k][1].free = false;
+      }
+    }
+  }
+  markJoinedEnds();
+}
+
+void LaneMap::markJoinedEnds() {
+  // An end with a point of another marking within the join radius is where two ways of
+  // one line meet (or where a line runs into another): not a free end.
+  if (!(config_.end_join_radius_m > 0.0)) return;
+  std::vector<std::uint32_t> near;
+  for (std::size_t m = 0; m < ends_.size(); ++m) {
+    for (MapEnd& end : ends_[m]) {
+      near.clear();
+      radiusQuery(end.position, config_.end_join_radius_m, near);
+      for (const std::uint32_t i : near) {
+        if (points_[i].polyline != m) {
+          end.free = false;
+          break;
+        }
+      }
+    }
+  }
 }
 
 std::shared_ptr<const LaneMap> LaneMap::build(const std::vector<MapMarking>& markings,

@@ -9,6 +9,7 @@
 
 #include "lanegeo/core/da_lmr.hpp"
 #include "lanegeo/core/dc_sac.hpp"
+#include "lanegeo/core/marking_ends.hpp"
 #include "lanegeo/core/polyline.hpp"
 #include "lanegeo/core/pseudo_entropy.hpp"
 
@@ -24,6 +25,7 @@ double msSince(Clock::time_point t) {
 struct Localizer::Detections {
   std::vector<DalmrPoint> points;       // vehicle frame
   std::vector<Polyline2> clean_polylines;
+  std::vector<MarkingType> types;  // of clean_polylines (Unknown unless input.use_marking_type)
   double max_range_m = 0.0;
 };
 
@@ -128,6 +130,7 @@ Localizer::Detections Localizer::prepareDetections(const Frame& f, Estimate& e) 
     for (const DalmrPoint& p : pts) d.max_range_m = std::max(d.max_range_m, p.position.norm());
     d.points.insert(d.points.end(), pts.begin(), pts.end());
     d.clean_polylines.push_back(std::move(clean.points));
+    d.types.push_back(in.use_marking_type ? f.markings[h].type : MarkingType::Unknown);
   }
   if (e.counts.dropped_points > 0)
     e.warnings.push_back(std::to_string(e.counts.dropped_points) +
@@ -138,7 +141,9 @@ Localizer::Detections Localizer::prepareDetections(const Frame& f, Estimate& e) 
 SearchArea Localizer::searchArea(double s) const {
   const SearchArea phi = config_.dcsac.maxArea();
   if (state_ == TrackingState::Lost) return phi.scaled(config_.state.lost_search_scale);
-  if (state_ == TrackingState::Degraded || !config_.self_tuning.enabled) return phi;
+  if (state_ == TrackingState::Degraded || state_ == TrackingState::Initializing ||
+      !config_.self_tuning.enabled)
+    return phi;
   return selfTunedSearchArea(phi, s, config_.self_tuning.s_min_per_m);  // Eq. 8
 }
 
@@ -201,6 +206,12 @@ void Localizer::processFrame(const Frame& f, Estimate& e) {
           sigma_i = corrections_.covariance(config_.covariance);
         }
         const Eigen::Matrix2d rot = initial.rotation();
+        const double fs = config_.covariance.fixed_sigma_m;
+        const auto covarianceOf = [&](const Eigen::Vector2d& d) -> Eigen::Matrix2d {
+          if (!config_.covariance.enabled) return fs * fs * Eigen::Matrix2d::Identity();
+          return rot * propagateCovariance(d, r.correction.yaw, sigma_i, config_.covariance.detection_sigma_m) *
+                 rot.transpose();
+        };
         const std::size_t n = r.associations.size();
         const std::size_t keep = std::min(n, config_.graph.max_landmarks_per_frame);
         for (std::size_t k = 0; k < keep; ++k) {  // uniform stride over the associations
@@ -209,13 +220,19 @@ void Localizer::processFrame(const Frame& f, Estimate& e) {
           lm.detection = det.points[as.detection].position;
           lm.landmark = as.landmark;
           lm.normal = as.normal;
-          const double fs = config_.covariance.fixed_sigma_m;
-          lm.covariance = config_.covariance.enabled
-                              ? Eigen::Matrix2d(rot * propagateCovariance(lm.detection, r.correction.yaw, sigma_i,
-                                                                          config_.covariance.detection_sigma_m) *
-                                                rot.transpose())
-                              : Eigen::Matrix2d(fs * fs * Eigen::Matrix2d::Identity());
+          lm.covariance = covarianceOf(lm.detection);
           landmarks.push_back(lm);
+        }
+        // Marking ends matched at the DC-SAC pose: point-to-point (marking_ends.hpp)
+        const std::vector<MarkingEnd> ends = detectedEnds(det.clean_polylines, det.types, config_.ends);
+        for (const EndMatch& m : matchEnds(ends, initial, *map_, config_.ends)) {
+          GraphLandmark lm;
+          lm.detection = m.detection;
+          lm.landmark = m.landmark;
+          lm.covariance = covarianceOf(m.detection);
+          lm.point_to_point = true;
+          landmarks.push_back(lm);
+          ++e.counts.end_landmarks;
         }
         e.counts.landmarks = landmarks.size();
         e.timings.covariance_ms = msSince(t);

@@ -85,6 +85,12 @@ void validateConfig(const LocalizerConfig& c) {
   require(std::isfinite(c.graph.gnc_mu_factor) && c.graph.gnc_mu_factor > 1.0, "graph.gnc_mu_factor", "must be > 1");
   require(c.graph.max_iterations >= 1, "graph.max_iterations", "must be >= 1");
   require(finitePos(c.graph.max_solver_time_s), "graph.max_solver_time_s", "must be > 0");
+  require(finitePos(c.ends.match_radius_m), "ends.match_radius_m", "must be > 0");
+  require(finiteNonNeg(c.ends.ambiguity_margin_m), "ends.ambiguity_margin_m", "must be >= 0");
+  require(finiteNonNeg(c.ends.edge_margin_m), "ends.edge_margin_m", "must be >= 0");
+  require(finiteNonNeg(c.ends.min_polyline_length_m), "ends.min_polyline_length_m", "must be >= 0");
+  require(std::isfinite(c.ends.min_direction_cos) && std::abs(c.ends.min_direction_cos) <= 1.0,
+          "ends.min_direction_cos", "must be in [-1, 1]");
   require(c.state.min_inliers >= 3, "state.min_inliers", "must be >= 3");
   require(c.state.lost_after_frames > c.state.degrade_after_frames, "state.lost_after_frames",
           "must exceed state.degrade_after_frames");

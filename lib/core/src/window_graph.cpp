@@ -13,8 +13,9 @@ namespace lanegeo::core {
 
 namespace {
 
+// `point_to_line` is the graph's setting; a marking end is point-to-point regardless.
 ceres::CostFunction* landmarkCost(const GraphLandmark& lm, bool point_to_line) {
-  if (point_to_line) {
+  if (point_to_line && !lm.point_to_point) {
     const double var = lm.normal.normalized().dot(lm.covariance * lm.normal.normalized());
     return new PointToLineResidual(lm.detection, lm.landmark, lm.normal,
                                    std::sqrt(std::max(var, 1e-8)));
@@ -38,7 +39,7 @@ double landmarkResidualSq(const GraphLandmark& lm, bool point_to_line, const dou
   const double c = std::cos(x[2]), s = std::sin(x[2]);
   const Eigen::Vector2d e(c * lm.detection.x() - s * lm.detection.y() + x[0] - lm.landmark.x(),
                           s * lm.detection.x() + c * lm.detection.y() + x[1] - lm.landmark.y());
-  if (point_to_line) {
+  if (point_to_line && !lm.point_to_point) {
     const Eigen::Vector2d n = lm.normal.normalized();
     const double r = n.dot(e);
     return r * r / std::max(n.dot(lm.covariance * n), 1e-8);

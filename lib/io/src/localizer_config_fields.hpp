@@ -12,6 +12,8 @@ void visitLocalizerFields(core::LocalizerConfig& c, Visitor&& v) {
   v("map.dalmr.delta_angle_weight_m_per_rad", c.map.dalmr.delta_angle_weight_m_per_rad);
   v("map.min_segment_m", c.map.min_segment_m);
   v("map.max_points_per_marking", c.map.max_points_per_marking);
+  v("map.end_join_radius_m", c.map.end_join_radius_m);
+  v("map.max_dash_length_m", c.map.max_dash_length_m);
 
   v("self_tuning.enabled", c.self_tuning.enabled);
   v("self_tuning.s_min_per_m", c.self_tuning.s_min_per_m);
@@ -60,6 +62,15 @@ void visitLocalizerFields(core::LocalizerConfig& c, Visitor&& v) {
   v("graph.motion_prior_sigma_accel_mps2", c.graph.motion_prior_sigma_accel_mps2);
   v("graph.max_iterations", c.graph.max_iterations);
   v("graph.max_solver_time_s", c.graph.max_solver_time_s);
+
+  v("ends.enabled", c.ends.enabled);
+  v("ends.match_radius_m", c.ends.match_radius_m);
+  v("ends.ambiguity_margin_m", c.ends.ambiguity_margin_m);
+  v("ends.edge_margin_m", c.ends.edge_margin_m);
+  v("ends.min_polyline_length_m", c.ends.min_polyline_length_m);
+  v("ends.min_direction_cos", c.ends.min_direction_cos);
+  v("ends.max_per_frame", c.ends.max_per_frame);
+  v("ends.require_known_type", c.ends.require_known_type);
 
   v("relocalization.enabled", c.relocalization.enabled);
   v("relocalization.jump_translation_m", c.relocalization.jump_translation_m);

@@ -147,6 +147,37 @@ std::vector<VisiblePiece> DetectionSimulator::visiblePieces(const core::Pose2& p
   return painted;
 }
 
+io::MapData DetectionSimulator::mapWithPaintedDashes() const {
+  io::MapData out;
+  out.lanes = map_.lanes;
+  out.warnings = map_.warnings;
+  std::uint64_t next_id = 1;
+  for (const core::MapMarking& m : map_.markings) next_id = std::max(next_id, m.id + 1);
+  for (std::size_t m = 0; m < map_.markings.size(); ++m) {
+    const core::MapMarking& marking = map_.markings[m];
+    if (marking.type != core::MarkingType::Dashed) {
+      out.markings.push_back(marking);
+      continue;
+    }
+    const DashPattern& dp = pattern_[m];
+    const double length = cum_[m].back(), period = dp.period_m(), phase = phase_m_[m];
+    // Dashes [phase + k P, phase + k P + dash] clipped to [0, length], k from the one that
+    // may overlap the start; bounded by the marking's length.
+    const auto dashes = static_cast<std::int64_t>(std::ceil(length / period)) + 2;
+    for (std::int64_t k = -1; k < dashes; ++k) {
+      const double d0 = std::max(0.0, phase + static_cast<double>(k) * period);
+      const double d1 = std::min(length, phase + static_cast<double>(k) * period + dp.dash_length_m);
+      if (d1 - d0 < config_.min_piece_length_m) continue;
+      core::MapMarking dash;
+      dash.id = next_id++;
+      dash.type = core::MarkingType::Dashed;
+      dash.points = geom::subLine(marking.points, cum_[m], d0, d1);
+      out.markings.push_back(std::move(dash));
+    }
+  }
+  return out;
+}
+
 core::Polyline2 DetectionSimulator::sample(std::size_t marking, double s0, double s1, const core::Pose2& pose) const {
   const auto& pts = map_.markings[marking].points;
   const double len = s1 - s0;

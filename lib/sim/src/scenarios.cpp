@@ -1,7 +1,9 @@
 #include "lanegeo/sim/scenarios.hpp"
 
 #include <stdexcept>
+#include <utility>
 
+#include "lanegeo/sim/detection_model.hpp"
 #include "lanegeo/sim/drive_simulator.hpp"
 #include "lanegeo/sim/network_generator.hpp"
 
@@ -63,6 +65,12 @@ SimulatedDrive simulateScenario(const std::string& name, std::uint64_t seed) {
   }
   SimulatedDrive drive = simulateDrive(net.map, setup.drive, seed);
   drive.name = name;
+  if (setup.network.map_painted_dashes) {  // the same seed: the dashes the detections show
+    const DetectionSimulator detector(drive.map, setup.drive.dash_patterns,
+                                      setup.drive.noise.detections, seed);
+    io::MapData painted = detector.mapWithPaintedDashes();
+    drive.map = std::move(painted);
+  }
   return drive;
 }
 

@@ -36,7 +36,8 @@ struct EstimateCounts {
   std::size_t dropped_polylines = 0;  // < 2 usable points or over the polyline cap
   std::size_t local_map_points = 0;   // map points near the predicted pose
   std::size_t associations = 0;       // associations under ΔT*
-  std::size_t landmarks = 0;          // associations put into the graph (subsampled)
+  std::size_t landmarks = 0;          // landmarks put into the graph (subsampled + ends)
+  std::size_t end_landmarks = 0;      // of which marking ends (point-to-point)
   std::size_t inliers = 0;            // = associations (DC-SAC inliers of ΔT*)
   std::size_t hypotheses = 0;         // DC-SAC hypotheses scored
 };

@@ -5,6 +5,7 @@
 // touch no mutable state).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -19,6 +20,8 @@ struct LaneMapConfig {
   DalmrConfig dalmr;                           // resampling step and w (shared with detections)
   double min_segment_m = 0.01;                 // closer consecutive points are duplicates (m)
   std::size_t max_points_per_marking = 200000; // cap after resampling (200 km at 1 m)
+  double end_join_radius_m = 0.3;              // another marking this close to an end: joined (m)
+  double max_dash_length_m = 15.0;             // longer Dashed markings are whole dashed lines (m)
 };
 
 /// One map marking as stored: id, type and its range of DA-LMR points.
@@ -27,6 +30,19 @@ struct MapMarkingInfo {
   MarkingType type = MarkingType::Unknown;
   std::size_t first_point = 0;  // index into LaneMap::points()
   std::size_t point_count = 0;
+};
+
+/// One end of a map marking: end point, unit direction out of the line, and whether it is a
+/// free end, i.e. where the paint ends: not when another marking lies within
+/// LaneMapConfig::end_join_radius_m (two ways of one painted line meet there, as Lanelet2
+/// maps split lines at lanelets), and not the end of a Dashed marking unless the map draws
+/// dashes one by one: the median length of its Dashed markings and this marking's length are
+/// at most LaneMapConfig::max_dash_length_m. A dashed line drawn as one polyline (Lanelet2)
+/// ends anywhere in its dash pattern, and so does each of its short pieces.
+struct MapEnd {
+  Eigen::Vector2d position = Eigen::Vector2d::Zero();
+  Eigen::Vector2d outward = Eigen::Vector2d::UnitX();
+  bool free = true;
 };
 
 class LaneMap {
@@ -48,6 +64,8 @@ class LaneMap {
   const MapMarkingInfo& markingOf(std::size_t point_index) const {
     return markings_[points_[point_index].polyline];
   }
+  /// The two ends (first point, last point) of marking `marking_index`.
+  const std::array<MapEnd, 2>& endsOf(std::size_t marking_index) const { return ends_[marking_index]; }
   const std::vector<std::string>& warnings() const { return warnings_; }
   bool empty() const { return points_.empty(); }
 
@@ -58,9 +76,11 @@ class LaneMap {
 
  private:
   struct Index;
+  void markJoinedEnds();
   LaneMapConfig config_;
   std::vector<DalmrPoint> points_;
   std::vector<MapMarkingInfo> markings_;
+  std::vector<std::array<MapEnd, 2>> ends_;  // per marking
   std::vector<std::string> warnings_;
   std::unique_ptr<Index> index_;
 };

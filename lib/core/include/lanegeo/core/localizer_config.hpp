@@ -8,6 +8,7 @@
 #include "lanegeo/core/covariance.hpp"
 #include "lanegeo/core/dc_sac.hpp"
 #include "lanegeo/core/lane_map.hpp"
+#include "lanegeo/core/marking_ends.hpp"
 #include "lanegeo/core/pseudo_entropy.hpp"
 #include "lanegeo/core/window_graph.hpp"
 
@@ -63,6 +64,7 @@ struct LocalizerConfig {
   DcSacConfig dcsac;
   CovarianceConfig covariance;
   WindowGraphConfig graph;
+  MarkingEndConfig ends;  // marking ends as along-track landmarks (marking_ends.hpp)
   RelocalizationConfig relocalization;
   StateConfig state;
   InputConfig input;

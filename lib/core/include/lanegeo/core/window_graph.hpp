@@ -43,7 +43,7 @@ struct WindowGraphConfig {
   // acceleration (m/s²); ≤ 0 disables it. 2 m/s² covers the simulator's 1.5 / 2.0 m/s²
   // acceleration / braking bounds. Its factor on the leaving frame is dropped, not
   // marginalised (the odometry and landmark information of that frame are kept).
-  double motion_prior_sigma_accel_mps2 = 0.5;
+  double motion_prior_sigma_accel_mps2 = 1.0;
   bool point_to_line = true;                   // Eq. 1 projected on the marking normal
   std::size_t max_landmarks_per_frame = 40;    // associations kept per frame (subsampled)
   RobustLoss robust_loss = RobustLoss::None;
@@ -65,6 +65,7 @@ struct GraphLandmark {
   Eigen::Vector2d normal = Eigen::Vector2d::UnitY();    // marking normal, world (unit)
   Eigen::Matrix2d covariance = Eigen::Matrix2d::Identity() * 0.01;  // Σ_ik, world (m²)
   double gnc_weight = 1.0;                               // GNC-TLS weight, [0, 1]
+  bool point_to_point = false;  // Eq. 1 as written even when point_to_line (a marking end)
 };
 
 struct GraphSolveSummary {

@@ -40,6 +40,12 @@ class DetectionSimulator {
 
   double dashPhase(std::size_t marking_index) const { return phase_m_[marking_index]; }
 
+  /// The map as extracted from aerial imagery: every Dashed marking replaced by one marking
+  /// per painted dash (the very dashes `detect` reports, same phase; ids after the map's
+  /// largest), other markings and the lanes unchanged. A dash's two ends are then landmarks
+  /// along the road, which a continuous dashed line (as Lanelet2 draws it) does not give.
+  io::MapData mapWithPaintedDashes() const;
+
  private:
   struct SegmentRef {
     std::uint32_t marking;

@@ -64,6 +64,11 @@ struct NetworkConfig {
   MotorwayConfig motorway;
   double point_step_m = 2.0;        // vertex spacing of curved polylines
   double junction_min_radius_m = 6.0;  // lanes end at least this far from a junction centre
+  // How the drive's map draws dashed lines. true: one marking per painted dash, as a map
+  // extracted from aerial imagery does (the paper's maps: every marking annotated); false:
+  // one continuous polyline per line, as Lanelet2 draws it. The detections are the same
+  // either way: the painted dashes.
+  bool map_painted_dashes = true;
 };
 
 }  // namespace lanegeo::sim

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <random>
 #include <stdexcept>
 #include <thread>
@@ -76,6 +78,94 @@ TEST(LaneMap, ConcurrentReadersSeeTheSameAnswers) {
   for (std::thread& t : threads) t.join();
   for (const std::size_t c : counts) EXPECT_EQ(c, counts[0]);
   EXPECT_GT(counts[0], 0U);
+}
+
+// Ends: positions and outward directions of the first and last point.
+TEST(LaneMapEnds, PositionsAndOutwardDirections) {
+  // Solid (0,0)-(3,0)-(3,4): front outward = (0,0)-(3,0) normalised = (-1, 0); back outward
+  // = (3,4)-(3,0) normalised = (0, 1). A lone solid line: both ends free.
+  const auto map = LaneMap::build({{7, MarkingType::Solid, {{0, 0}, {3, 0}, {3, 4}}}});
+  const auto& e = map->endsOf(0);
+  EXPECT_NEAR((e[0].position - Eigen::Vector2d(0, 0)).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((e[0].outward - Eigen::Vector2d(-1, 0)).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((e[1].position - Eigen::Vector2d(3, 4)).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((e[1].outward - Eigen::Vector2d(0, 1)).norm(), 0.0, 1e-12);
+  EXPECT_TRUE(e[0].free);
+  EXPECT_TRUE(e[1].free);
+}
+
+TEST(LaneMapEnds, WaysThatMeetAreNotFreeEnds) {
+  // A (0,0)-(10,0) and B (10,0)-(20,0) share (10,0); C starts 0.2 m above A's point (5,0);
+  // D starts 0.5 m above A's point (3,0), farther than end_join_radius_m = 0.3.
+  const std::vector<MapMarking> m{{1, MarkingType::Solid, {{0, 0}, {10, 0}}},
+                                  {2, MarkingType::Solid, {{10, 0}, {20, 0}}},
+                                  {3, MarkingType::Solid, {{5, 0.2}, {5, 10}}},
+                                  {4, MarkingType::Solid, {{3, 0.5}, {3, -10}}}};
+  const auto map = LaneMap::build(m);
+  EXPECT_TRUE(map->endsOf(0)[0].free);    // (0,0): nothing else within 0.3
+  EXPECT_FALSE(map->endsOf(0)[1].free);   // (10,0): B's first point
+  EXPECT_FALSE(map->endsOf(1)[0].free);   // (10,0): A's last point
+  EXPECT_TRUE(map->endsOf(1)[1].free);    // (20,0)
+  EXPECT_FALSE(map->endsOf(2)[0].free);   // (5,0.2): A's (5,0) at 0.2 m
+  EXPECT_TRUE(map->endsOf(2)[1].free);    // (5,10)
+  EXPECT_TRUE(map->endsOf(3)[0].free);    // (3,0.5): A's nearest point (3,0) at 0.5 m
+  EXPECT_TRUE(map->endsOf(3)[1].free);    // (3,-10)
+  LaneMapConfig no_join;
+  no_join.end_join_radius_m = 0.0;  // 0 disables the join test
+  const auto open = LaneMap::build(m, no_join);
+  for (std::size_t k = 0; k < 4; ++k) EXPECT_TRUE(open->endsOf(k)[0].free && open->endsOf(k)[1].free) << k;
+}
+
+TEST(LaneMapEnds, DashedLinesDrawnWholeHaveNoFreeEnds) {
+  // Lanelet2 style: Dashed lengths 100, 100, 5 -> median 100 > 15: no Dashed end is free,
+  // not even the 5 m one's; the solid line's ends are.
+  const auto whole = LaneMap::build({{1, MarkingType::Dashed, {{0, 0}, {100, 0}}},
+                                     {2, MarkingType::Dashed, {{0, 10}, {100, 10}}},
+                                     {3, MarkingType::Dashed, {{0, 20}, {5, 20}}},
+                                     {4, MarkingType::Solid, {{0, 30}, {8, 30}}}});
+  for (std::size_t k = 0; k < 3; ++k) {
+    EXPECT_FALSE(whole->endsOf(k)[0].free) << k;
+    EXPECT_FALSE(whole->endsOf(k)[1].free) << k;
+  }
+  EXPECT_TRUE(whole->endsOf(3)[0].free && whole->endsOf(3)[1].free);
+  // Aerial-imagery style: Dashed 3, 3, 3, 40 m -> median (upper, of 4) 3 <= 15: the single
+  // dashes have free ends, the 40 m Dashed marking (> 15) has none; a solid line's are free.
+  const auto dashes = LaneMap::build({{1, MarkingType::Dashed, {{0, 0}, {3, 0}}},
+                                      {2, MarkingType::Dashed, {{9, 0}, {12, 0}}},
+                                      {3, MarkingType::Dashed, {{18, 0}, {21, 0}}},
+                                      {4, MarkingType::Dashed, {{0, 10}, {40, 10}}},
+                                      {5, MarkingType::Solid, {{0, 20}, {40, 20}}}});
+  for (std::size_t k = 0; k < 3; ++k) EXPECT_TRUE(dashes->endsOf(k)[0].free && dashes->endsOf(k)[1].free) << k;
+  EXPECT_FALSE(dashes->endsOf(3)[0].free);
+  EXPECT_FALSE(dashes->endsOf(3)[1].free);
+  EXPECT_TRUE(dashes->endsOf(4)[0].free && dashes->endsOf(4)[1].free);
+  LaneMapConfig strict;
+  strict.max_dash_length_m = 2.0;  // now the median 3 > 2 as well: no Dashed end is free
+  const auto strict_map = LaneMap::build({{1, MarkingType::Dashed, {{0, 0}, {3, 0}}}}, strict);
+  EXPECT_FALSE(strict_map->endsOf(0)[0].free);
+}
+
+TEST(LaneMapEnds, InvalidEndConfigThrowsNamingTheField) {
+  const auto expectThrowNaming = [](const LaneMapConfig& cfg, const std::string& field) {
+    try {
+      LaneMap m({{1, MarkingType::Solid, {{0, 0}, {1, 0}}}}, cfg);
+      ADD_FAILURE() << "expected std::invalid_argument for " << field;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
+    }
+  };
+  for (const double bad : {-0.1, std::nan(""), std::numeric_limits<double>::infinity()}) {
+    LaneMapConfig cfg;
+    cfg.end_join_radius_m = bad;
+    expectThrowNaming(cfg, "end_join_radius_m");
+    cfg = LaneMapConfig{};
+    cfg.max_dash_length_m = bad;
+    expectThrowNaming(cfg, "max_dash_length_m");
+  }
+  LaneMapConfig zero;
+  zero.end_join_radius_m = 0.0;
+  zero.max_dash_length_m = 0.0;
+  EXPECT_NO_THROW({ LaneMap m({}, zero); });
 }
 
 TEST(LocalMap, NearestUsesTheMarkingPieceAndType) {

@@ -109,5 +109,52 @@ TEST(WindowGraph, GncRejectsAGrossOutlierLandmark) {
   EXPECT_LT(truthAt(0).between(g.newestPose()).translation().norm(), 0.01);
 }
 
+TEST(WindowGraph, PointToPointLandmarkFixesTheAlongTrackCoordinate) {
+  // One frame, odometry and initial estimate at the origin (prior sigma 3 m on x, y).
+  // Point-to-line landmarks on the line y = 0 (normal (0, 1)), detections (x_k, 0) with
+  // x_k = 3, 6, ..., 30: they fix y = 0 and yaw = 0 but say nothing along x. One end landmark:
+  // detection (10, 0) seen at world (12, 0), i.e. the vehicle is at x = 2.
+  // point_to_point = true: x = 2 * w_lm / (w_lm + w_prior + w_abs) with w_lm = 1/0.05^2 =
+  // 400, w_prior = 1/9, w_abs = 1/75^2: x = 800 / 400.1113 = 1.99944.
+  // point_to_point = false (point-to-line on the same normal): no x information, x = 0.
+  const auto solveWithEnd = [](bool end_point_to_point) {
+    WindowGraphConfig cfg;
+    cfg.window_frames = 5;
+    cfg.point_to_line = true;
+    cfg.max_iterations = 20;
+    cfg.max_solver_time_s = 1.0;
+    WindowGraph g(cfg);
+    std::vector<GraphLandmark> lms;
+    for (int k = 1; k <= 10; ++k) {
+      GraphLandmark lm;
+      lm.detection = Eigen::Vector2d(3.0 * k, 0.0);
+      lm.landmark = Eigen::Vector2d(3.0 * k + 5.0, 0.0);  // anywhere along the line
+      lm.normal = Eigen::Vector2d::UnitY();
+      lm.covariance = Eigen::Matrix2d::Identity() * 0.05 * 0.05;
+      lms.push_back(lm);
+    }
+    GraphLandmark end;
+    end.detection = Eigen::Vector2d(10.0, 0.0);
+    end.landmark = Eigen::Vector2d(12.0, 0.0);
+    end.normal = Eigen::Vector2d::UnitY();
+    end.covariance = Eigen::Matrix2d::Identity() * 0.05 * 0.05;
+    end.point_to_point = end_point_to_point;
+    lms.push_back(end);
+    const Pose2 origin{0.0, 0.0, 0.0};
+    g.addFrame(0.0, origin, origin, lms);
+    const GraphSolveSummary s = g.solve();
+    EXPECT_TRUE(s.usable);
+    EXPECT_EQ(s.landmark_residuals, 11U);
+    return g.newestPose();
+  };
+  const Pose2 with_end = solveWithEnd(true);
+  EXPECT_NEAR(with_end.x, 800.0 / (400.0 + 1.0 / 9.0 + 1.0 / 5625.0), 1e-4);
+  EXPECT_NEAR(with_end.y, 0.0, 1e-6);
+  EXPECT_NEAR(with_end.yaw, 0.0, 1e-6);
+  const Pose2 line_only = solveWithEnd(false);
+  EXPECT_NEAR(line_only.x, 0.0, 1e-6);
+  EXPECT_NEAR(line_only.y, 0.0, 1e-6);
+}
+
 }  // namespace
 }  // namespace lanegeo::core

@@ -22,8 +22,9 @@ build: configure
 demo: build
 	sh clients/demo.sh $(BUILD_DIR)
 
-# The issue-4 accuracy targets (label `targets`) are not met yet: they run with
-# `make test-targets` and are reported, not part of the suite that must pass.
+# The issue-4 accuracy targets on the two shared Lanelet2 maps (label `targets`) are not
+# met: they run with `make test-targets` and are reported, not part of the suite that must
+# pass. The same targets on the generated drives are in the suite.
 test: build
 	cd $(BUILD_DIR) && ctest --output-on-failure -LE targets
 

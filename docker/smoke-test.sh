@@ -136,7 +136,9 @@ say "image built in $(( $(date +%s) - tb )) s, size $("${E[@]}" image inspect "$
 # --- 4. run it ----------------------------------------------------------------------
 # A DDS domain of our own so concurrent tests on this host never cross-talk.
 domain=$(( 100 + $$ % 100 ))
-R=("${E[@]}" run --rm --network=host "${run_flags[@]}"
+health_flags=()
+[ "$engine" = podman ] && health_flags=(--health-interval disable)  # no systemd timers here
+R=("${E[@]}" run --rm --network=host "${run_flags[@]}" "${health_flags[@]}"
    -e "ROS_DOMAIN_ID=$domain" -e LANEGEO_DDS_PROFILE=/etc/lanegeo/fastdds/loopback.xml)
 
 say "lanegeo selftest (loopback profile, host network)"
@@ -158,8 +160,6 @@ service_logs() {
   "${E[@]}" logs "$service" 2>&1 | tail -n 40 || true
 }
 say "starting lanegeo-service (container $service, domain $domain)"
-health_flags=()
-[ "$engine" = podman ] && health_flags=(--health-interval disable)  # no systemd timers here
 "${E[@]}" run -d --name "$service" --network=host "${run_flags[@]}" "${health_flags[@]}" \
   -e "ROS_DOMAIN_ID=$domain" -e LANEGEO_DDS_PROFILE=/etc/lanegeo/fastdds/loopback.xml \
   -v "$demo_dir:/maps:ro" "$image" > "$cache/service-run.log" 2>&1 ||

@@ -117,13 +117,19 @@ void writeDatasetInfo(const std::string& path, const DatasetInfo& info) {
   out << YAML::Key << "projection" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "type" << YAML::Value << projectionTypeName(info.projection.type);
   out << YAML::Key << "origin" << YAML::Value << YAML::Flow << YAML::BeginMap;
-  out << YAML::Key << "lat" << YAML::Value << YAML::Precision(17) << info.projection.origin.lat_deg;
-  out << YAML::Key << "lon" << YAML::Value << YAML::Precision(17) << info.projection.origin.lon_deg;
+  // Shortest text that reads back as the same double ("8.4", not "8.4000000000000004").
+  const auto shortest = [](double v) {
+    std::string t;
+    detail::appendShortest(t, v);
+    return t;
+  };
+  out << YAML::Key << "lat" << YAML::Value << shortest(info.projection.origin.lat_deg);
+  out << YAML::Key << "lon" << YAML::Value << shortest(info.projection.origin.lon_deg);
   out << YAML::EndMap << YAML::EndMap;
   out << YAML::Key << "odometry" << YAML::Value << info.odometry;
   out << YAML::Key << "detections" << YAML::Value << info.detections;
   if (info.groundtruth) out << YAML::Key << "groundtruth" << YAML::Value << *info.groundtruth;
-  out << YAML::Key << "frame_rate_hz" << YAML::Value << YAML::Precision(17) << info.frame_rate_hz;
+  out << YAML::Key << "frame_rate_hz" << YAML::Value << shortest(info.frame_rate_hz);
   out << YAML::EndMap;
   std::ofstream file(path);
   if (!file) throw IoError(path, "", "cannot open the file for writing");

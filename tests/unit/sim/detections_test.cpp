@@ -177,6 +177,110 @@ TEST(Detections, OcclusionCutsAGapOutOfTheLine) {
   EXPECT_GT(split, 150);  // gap fully inside for centres in [6, 27] of [3, 30]: ~78 %
 }
 
+// Map for the painted-dash tests: solid 11, Dashed 12 (1100 m, 3 m / 6 m, vertex at s = 550),
+// Dashed 50 (20 m, 6 m / 12 m: clipped at both ends), one lane. Largest id 50.
+io::MapData mapForPainting(DashPatternTable& dashes) {
+  io::MapData m = twoLines();
+  m.markings.push_back({50, core::MarkingType::Dashed, {{0.0, 5.0}, {20.0, 5.0}}});
+  io::Lane lane;
+  lane.id = 900;
+  lane.centre = {{-100.0, 0.0}, {1000.0, 0.0}};
+  lane.successors = {901};
+  m.lanes.push_back(lane);
+  dashes.by_marking_id[50] = DashPattern{6.0, 12.0};
+  return m;
+}
+
+struct Interval {
+  double s0, s1;
+};
+
+TEST(PaintedDashMap, EveryDashedMarkingBecomesItsDashesWithNewIds) {
+  DashPatternTable dashes;
+  const io::MapData map = mapForPainting(dashes);
+  const DetectionSimulator sim(map, dashes, noiseFree(), 3);
+  const double p = sim.dashPhase(1), q = sim.dashPhase(2);  // in [0, 9), [0, 18)
+  // Marking 12 (L = 1100, min piece 0.5): a leading remnant [0, p - 6] if p - 6 >= 0.5; full
+  // dashes [p + 9k, p + 9k + 3] for k = 0 .. floor((1097 - p) / 9); a trailing remnant
+  // [t, 1100] from t = p + 9 (k_max + 1) if 1100 - t >= 0.5.
+  std::vector<Interval> want12;
+  if (p - 6.0 >= 0.5) want12.push_back({0.0, p - 6.0});
+  const int k_max = static_cast<int>(std::floor((1097.0 - p) / 9.0));
+  for (int k = 0; k <= k_max; ++k) want12.push_back({p + 9.0 * k, p + 9.0 * k + 3.0});
+  const double t = p + 9.0 * (k_max + 1);
+  if (1100.0 - t >= 0.5) want12.push_back({t, 1100.0});
+  // Marking 50 (L = 20, period 18): [0, q - 12] if q - 12 >= 0.5; [q, min(q + 6, 20)] always
+  // (20 - q > 2); [q + 18, 20] if 20 - (q + 18) >= 0.5.
+  std::vector<Interval> want50;
+  if (q - 12.0 >= 0.5) want50.push_back({0.0, q - 12.0});
+  want50.push_back({q, std::min(q + 6.0, 20.0)});
+  if (2.0 - q >= 0.5) want50.push_back({q + 18.0, 20.0});
+
+  const io::MapData painted = sim.mapWithPaintedDashes();
+  ASSERT_EQ(painted.markings.size(), 1 + want12.size() + want50.size());
+  // The solid line and the lane are unchanged.
+  EXPECT_EQ(painted.markings[0].id, 11U);
+  EXPECT_EQ(painted.markings[0].type, core::MarkingType::Solid);
+  EXPECT_EQ(painted.markings[0].points, map.markings[0].points);
+  ASSERT_EQ(painted.lanes.size(), 1U);
+  EXPECT_EQ(painted.lanes[0].id, 900U);
+  EXPECT_EQ(painted.lanes[0].centre, map.lanes[0].centre);
+  EXPECT_EQ(painted.lanes[0].successors, map.lanes[0].successors);
+  // Dashes in map order, ids 51, 52, ... (after the largest id 50), ends at the arc lengths.
+  std::size_t i = 1;
+  std::uint64_t id = 51;
+  const auto check = [&](const std::vector<Interval>& want, double x_at_s0, double y) {
+    for (const Interval& w : want) {
+      const core::MapMarking& d = painted.markings[i++];
+      EXPECT_EQ(d.id, id++);
+      EXPECT_EQ(d.type, core::MarkingType::Dashed);
+      ASSERT_GE(d.points.size(), 2U);
+      EXPECT_NEAR(d.points.front().x(), x_at_s0 + w.s0, 1e-9);
+      EXPECT_NEAR(d.points.back().x(), x_at_s0 + w.s1, 1e-9);
+      for (const auto& pt : d.points) EXPECT_NEAR(pt.y(), y, 1e-12);
+    }
+  };
+  check(want12, -100.0, -1.75);
+  check(want50, 0.0, 5.0);
+  // The dash across the vertex at s = 550 (x = 450) keeps the vertex.
+  for (const auto& d : painted.markings) {
+    if (d.points.size() == 3) {
+      EXPECT_NEAR(d.points[1].x(), 450.0, 1e-12);
+    }
+  }
+}
+
+TEST(PaintedDashMap, DashEndsCoincideWithTheDetectedDashes) {
+  DashPatternTable dashes;
+  const io::MapData map = mapForPainting(dashes);
+  const DetectionSimulator sim(map, dashes, noiseFree(), 4);
+  const io::MapData painted = sim.mapWithPaintedDashes();
+  // World x of every painted dash end of marking 12 (y = -1.75) and 50 (y = 5).
+  const auto hasDash = [&](double y, double x0, double x1) {
+    for (const auto& d : painted.markings) {
+      if (d.type == core::MarkingType::Dashed && std::abs(d.points.front().y() - y) < 1e-9 &&
+          std::abs(d.points.front().x() - x0) < 1e-9 && std::abs(d.points.back().x() - x1) < 1e-9)
+        return true;
+    }
+    return false;
+  };
+  std::size_t whole = 0;
+  for (double x0 : {-3.0, 0.0, 4.2, 100.0, 440.0, 960.0}) {
+    for (const VisiblePiece& v : sim.visiblePieces({x0, 0.0, 0.0})) {
+      if (v.marking_index == 0) continue;
+      // Box x in [x0 + 3, x0 + 30]; marking 12 starts at x = -100, 50 at x = 0.
+      const double x_at_s0 = v.marking_index == 1 ? -100.0 : 0.0;
+      const double y = v.marking_index == 1 ? -1.75 : 5.0;
+      const double b = x_at_s0 + v.s_begin_m, e = x_at_s0 + v.s_end_m;
+      const bool cut = b < x0 + 3.0 + 1e-6 || e > x0 + 30.0 - 1e-6;
+      if (cut || e - b < 0.5) continue;  // view cut, or a remnant the map leaves out
+      EXPECT_TRUE(hasDash(y, b, e)) << "marking " << v.marking_index << " [" << b << ", " << e << "]";
+      ++whole;
+    }
+  }
+  EXPECT_GE(whole, 12U);  // about 3 per 27 m box on marking 12, plus marking 50 from x0 = -3
+}
+
 TEST(Detections, InvalidConfigIsRejected) {
   DetectionNoiseConfig c;
   c.marking_drop_probability = 1.5;

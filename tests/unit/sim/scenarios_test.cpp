@@ -1,9 +1,12 @@
 // Named scenarios: lengths, stream consistency, odometry ATE like the paper's, determinism.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
+#include "lanegeo/sim/detection_model.hpp"
+#include "lanegeo/sim/network_generator.hpp"
 #include "lanegeo/sim/odometry_model.hpp"
 #include "lanegeo/sim/scenarios.hpp"
 
@@ -124,6 +127,91 @@ TEST(Scenarios, GroundTruthFollowsLaneCentresAtRealisticSpeeds) {
   }
   EXPECT_LE(vmax, 50.0 / 3.6 + 0.05);
   EXPECT_GE(vmax, 40.0 / 3.6);
+}
+
+Eigen::Vector2d pointAtArcLength(const core::Polyline2& line, double s) {
+  for (std::size_t k = 1; k < line.size(); ++k) {
+    const double seg = (line[k] - line[k - 1]).norm();
+    if (s <= seg) return line[k - 1] + (line[k] - line[k - 1]) * (seg > 0.0 ? s / seg : 0.0);
+    s -= seg;
+  }
+  return line.back();
+}
+
+double polylineLength(const core::Polyline2& line) {
+  double l = 0.0;
+  for (std::size_t k = 1; k < line.size(); ++k) l += (line[k] - line[k - 1]).norm();
+  return l;
+}
+
+TEST(Scenarios, MapDrawsThePaintedDashesTheDetectionsShow) {
+  const ScenarioSetup setup = scenarioSetup("rural");
+  ASSERT_TRUE(setup.network.map_painted_dashes);  // the default
+  // The same network and seed as simulateScenario: Dashed lines drawn continuous there.
+  const GeneratedNetwork net = buildNetwork(setup.network, kDefaultScenarioSeed);
+  const SimulatedDrive d = simulateScenario("rural", kDefaultScenarioSeed);
+  double continuous_m = 0.0, painted_m = 0.0;
+  std::size_t continuous_lines = 0, non_dashed = 0;
+  double dash_m = 0.0, period_m = 0.0;
+  for (const auto& m : net.map.markings) {
+    if (m.type != core::MarkingType::Dashed) {
+      ++non_dashed;
+      continue;
+    }
+    const DashPattern& dp = net.dash_patterns.forMarking(m.id);
+    if (continuous_lines++ == 0) {
+      dash_m = dp.dash_length_m;
+      period_m = dp.period_m();
+    }
+    ASSERT_EQ(dp.dash_length_m, dash_m);  // one pattern on the rural road (6 m / 12 m)
+    continuous_m += polylineLength(m.points);
+  }
+  ASSERT_GT(continuous_lines, 0U);
+  std::vector<double> lengths;
+  std::size_t kept = 0;
+  for (const auto& m : d.map.markings) {
+    if (m.type != core::MarkingType::Dashed) {
+      ++kept;
+      continue;
+    }
+    lengths.push_back(polylineLength(m.points));
+    EXPECT_LE(lengths.back(), dash_m + 1e-6);
+    painted_m += lengths.back();
+  }
+  EXPECT_EQ(kept, non_dashed);
+  // 0.7 km of 18 m periods: many dashes, most of them whole: median = the dash length.
+  ASSERT_GT(lengths.size(), 20U * continuous_lines);
+  std::nth_element(lengths.begin(), lengths.begin() + static_cast<std::ptrdiff_t>(lengths.size() / 2), lengths.end());
+  EXPECT_NEAR(lengths[lengths.size() / 2], dash_m, 1e-6);
+  // Painted share dash / period of each line, within one dash per line end.
+  EXPECT_NEAR(painted_m, continuous_m * dash_m / period_m, 2.0 * dash_m * static_cast<double>(continuous_lines));
+
+  // The noise-free dashes in view along the drive (same map, patterns, config and seed as
+  // the drive's detector) are painted dashes of the scenario map, end for end.
+  const DetectionNoiseConfig& view = setup.drive.noise.detections;
+  const DetectionSimulator detector(net.map, net.dash_patterns, view, kDefaultScenarioSeed);
+  std::size_t whole = 0;
+  for (std::size_t i = 0; i < d.groundtruth.size(); i += 20) {
+    const core::Pose2& pose = d.groundtruth[i].pose;
+    for (const VisiblePiece& v : detector.visiblePieces(pose)) {
+      const core::MapMarking& m = net.map.markings[v.marking_index];
+      if (m.type != core::MarkingType::Dashed || v.s_end_m - v.s_begin_m < view.min_piece_length_m) continue;
+      const Eigen::Vector2d b = pointAtArcLength(m.points, v.s_begin_m), e = pointAtArcLength(m.points, v.s_end_m);
+      const auto inView = [&](const Eigen::Vector2d& w) {
+        const Eigen::Vector2d p = pose.inverse().transform(w);
+        return p.x() > view.min_x_m + 1e-6 && p.x() < view.max_x_m - 1e-6 && std::abs(p.y()) < view.max_abs_y_m - 1e-6;
+      };
+      if (!inView(b) || !inView(e)) continue;  // cut by the view
+      bool found = false;
+      for (const auto& pm : d.map.markings) {
+        found = found || (pm.type == core::MarkingType::Dashed && (pm.points.front() - b).norm() < 1e-6 &&
+                          (pm.points.back() - e).norm() < 1e-6);
+      }
+      EXPECT_TRUE(found) << "frame " << i << " marking " << m.id << " [" << v.s_begin_m << ", " << v.s_end_m << "]";
+      ++whole;
+    }
+  }
+  EXPECT_GT(whole, 10U);
 }
 
 }  // namespace

@@ -94,16 +94,33 @@ LaneMap::LaneMap(const std::vector<MapMarking>& markings, const LaneMapConfig& c
 }
 
 void LaneMap::markJoinedEnds() {
-  // An end with a point of another marking within the join radius is where two ways of
-  // one line meet (or where a line runs into another): not a free end.
-  if (!(config_.end_join_radius_m > 0.0)) return;
+  // An end within the join radius of another marking's line is where two ways of one line
+  // meet (or where a line runs into another): not a free end. The distance is to the line
+  // (its resampled segments, plus the stretch from the last sample to its end point, which
+  // resampling may drop), not to its samples alone: those are up to a step apart.
+  const double r = config_.end_join_radius_m;
+  if (!(r > 0.0)) return;
+  const auto segmentDistance = [](const Eigen::Vector2d& p, const Eigen::Vector2d& a,
+                                  const Eigen::Vector2d& b) {
+    const Eigen::Vector2d ab = b - a;
+    const double len2 = ab.squaredNorm();
+    const double t = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+    return (a + t * ab - p).norm();
+  };
   std::vector<std::uint32_t> near;
   for (std::size_t m = 0; m < ends_.size(); ++m) {
     for (MapEnd& end : ends_[m]) {
-      near.clear();
-      radiusQuery(end.position, config_.end_join_radius_m, near);
+      near.clear();  // segments are at most one step long: both their points are this near
+      radiusQuery(end.position, r + config_.dalmr.resample_step_m, near);
       for (const std::uint32_t i : near) {
-        if (points_[i].polyline != m) {
+        const std::uint32_t k = points_[i].polyline;
+        if (k == m) continue;
+        const MapMarkingInfo& info = markings_[k];
+        const bool last = i + 1 == info.first_point + info.point_count;
+        const Eigen::Vector2d& a = points_[i].position;
+        Eigen::Vector2d b = last ? ends_[k][1].position : points_[i + 1].position;
+        if (last && (b - a).norm() > config_.dalmr.resample_step_m) b = a;  // cut marking
+        if (segmentDistance(end.position, a, b) <= r) {
           end.free = false;
           break;
         }

@@ -116,6 +116,26 @@ TEST(LaneMapEnds, WaysThatMeetAreNotFreeEnds) {
   for (std::size_t k = 0; k < 4; ++k) EXPECT_TRUE(open->endsOf(k)[0].free && open->endsOf(k)[1].free) << k;
 }
 
+TEST(LaneMapEnds, JoinIsMeasuredToTheLineNotOnlyToItsSamplePoints) {
+  // A is 10.4 m long: resampled at 0, 1, ..., 10 m, its last point (10.4, 0) is not a DA-LMR
+  // point (remainder 0.4 <= half a step). B starts exactly there: B's front end still meets
+  // A (distance 0 to A's line, 0.4 to its nearest sample). C's front end is 0.1 m above A's
+  // line at x = 5.5, halfway between A's samples (5, 0) and (6, 0) (0.51 m from each).
+  const auto map = LaneMap::build({{1, MarkingType::Solid, {{0, 0}, {10.4, 0}}},
+                                   {2, MarkingType::Solid, {{10.4, 0}, {20, 0}}},
+                                   {3, MarkingType::Solid, {{5.5, 0.1}, {5.5, 10}}}});
+  EXPECT_FALSE(map->endsOf(0)[1].free);  // (10.4, 0): B's first point
+  EXPECT_FALSE(map->endsOf(1)[0].free);  // (10.4, 0): the end of A's line
+  EXPECT_FALSE(map->endsOf(2)[0].free);  // (5.5, 0.1): 0.1 m from A's line
+  EXPECT_TRUE(map->endsOf(0)[0].free);
+  EXPECT_TRUE(map->endsOf(1)[1].free);
+  EXPECT_TRUE(map->endsOf(2)[1].free);
+  // 0.35 m above A's line (> 0.3): free again.
+  const auto apart = LaneMap::build({{1, MarkingType::Solid, {{0, 0}, {10.4, 0}}},
+                                     {3, MarkingType::Solid, {{5.5, 0.35}, {5.5, 10}}}});
+  EXPECT_TRUE(apart->endsOf(1)[0].free);
+}
+
 TEST(LaneMapEnds, DashedLinesDrawnWholeHaveNoFreeEnds) {
   // Lanelet2 style: Dashed lengths 100, 100, 5 -> median 100 > 15: no Dashed end is free,
   // not even the 5 m one's; the solid line's ends are.

@@ -19,6 +19,18 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 option(LANEGEO_WITH_DDS "Build the DDS parts (IDL types, service, DDS clients)" ON)
 option(LANEGEO_BUILD_TESTS "Build the test suite" ON)
 option(LANEGEO_BUILD_BENCHMARKS "Build the benchmarks" ON)
+option(LANEGEO_CCACHE "Compile through ccache when it is installed" ON)
+
+# ccache (in cmake/debian-packages.txt): a build of sources already compiled once, such as
+# a fresh clone or the container image's builder, comes from its cache. CCACHE_BASEDIR makes
+# the paths under the source tree relative, so clones in other directories share entries.
+if(LANEGEO_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  find_program(LANEGEO_CCACHE_PROGRAM ccache)
+  if(LANEGEO_CCACHE_PROGRAM)
+    set(CMAKE_CXX_COMPILER_LAUNCHER
+        ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${PROJECT_SOURCE_DIR} ${LANEGEO_CCACHE_PROGRAM})
+  endif()
+endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake /usr/share/cmake/geographiclib)
 include(LanegeoWarnings)

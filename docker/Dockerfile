@@ -30,10 +30,11 @@ COPY lib/ /src/lib/
 COPY service/ /src/service/
 COPY clients/ /src/clients/
 COPY config/ /src/config/
-# The build tree lives in a cache mount kept by the builder between image builds, so a
-# rebuild after a source change recompiles only what changed (COPY keeps the files'
-# modification times). Only the stripped binaries leave it, in /out.
-RUN --mount=type=cache,target=/src/build,id=lanegeo-build,sharing=locked \
+# ccache's directory is a cache mount kept by the builder between image builds, so a
+# rebuild compiles only sources it has not seen (by content: a fresh clone hits too). Only
+# the stripped binaries leave the build tree, in /out.
+ENV CCACHE_DIR=/ccache
+RUN --mount=type=cache,target=/ccache,id=lanegeo-ccache,sharing=locked \
     cmake -S /src -B /src/build -DCMAKE_BUILD_TYPE=Release \
       -DLANEGEO_BUILD_TESTS=OFF -DLANEGEO_BUILD_BENCHMARKS=OFF \
  && cmake --build /src/build -j2 --target lanegeo-service lanegeo \

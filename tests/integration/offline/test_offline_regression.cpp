@@ -6,6 +6,8 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <map>
+#include <stdexcept>
 #include <string>
 
 #include "lanegeo/eval/drive_evaluation.hpp"
@@ -53,17 +55,23 @@ sim::SimulatedDrive simulate(const RegressionCase& c) {
   return sim::simulateDrive(map, drive, c.seed);
 }
 
-class OfflineRegression : public ::testing::TestWithParam<RegressionCase> {};
+/// Errors of every preset on one drive, evaluated once per process and case (the two
+/// checks below share it; urban takes about a minute).
+struct CaseResult {
+  std::map<std::string, eval::TrajectoryErrors> errors;
+  const eval::TrajectoryErrors& of(const std::string& method) const {
+    const auto it = errors.find(method);
+    if (it == errors.end()) throw std::runtime_error("preset " + method + " was not evaluated");
+    return it->second;
+  }
+};
 
-TEST_P(OfflineRegression, MeetsTheIssueTargets) {
-  const RegressionCase& c = GetParam();
-  if (!c.map_file.empty() && !std::filesystem::exists(dataDir() + "/" + c.map_file))
-    GTEST_SKIP() << "shared map " << dataDir() << "/" << c.map_file
-                 << " not found (set LANEGEO_DATA_DIR)";
-
-  // 1. Drive and evaluation of every preset (2 threads; results do not depend on it).
+const CaseResult& evaluated(const RegressionCase& c) {
+  static std::map<std::string, CaseResult> cache;
+  if (const auto it = cache.find(c.name); it != cache.end()) return it->second;
+  // Every preset on the drive (2 threads; results do not depend on it).
   const sim::SimulatedDrive drive = simulate(c);
-  ASSERT_GT(drive.groundtruth.size(), 100U) << "drive too short to judge";
+  if (drive.groundtruth.size() <= 100U) throw std::runtime_error(c.name + ": drive too short to judge");
   eval::DriveInput input;
   input.name = c.name;
   input.groundtruth = &drive.groundtruth;
@@ -80,28 +88,42 @@ TEST_P(OfflineRegression, MeetsTheIssueTargets) {
   std::cout << c.name << ": " << result.length_km << " km, " << drive.groundtruth.size()
             << " frames, evaluated in " << result.wall_time_s << " s\n"
             << eval::renderConsole(table);
+  CaseResult r;
+  for (const auto& m : result.methods) r.errors[m.method] = m.errors;
+  return cache.emplace(c.name, std::move(r)).first->second;
+}
 
-  const auto errors = [&](const std::string& method) -> const eval::TrajectoryErrors& {
-    for (const auto& m : result.methods)
-      if (m.method == method) return m.errors;
-    throw std::runtime_error("preset " + method + " was not evaluated");
-  };
-  const auto& full = errors(kFull);
+class OfflineRegression : public ::testing::TestWithParam<RegressionCase> {
+ protected:
+  void SetUp() override {
+    const RegressionCase& c = GetParam();
+    if (!c.map_file.empty() && !std::filesystem::exists(dataDir() + "/" + c.map_file))
+      GTEST_SKIP() << "shared map " << dataDir() << "/" << c.map_file
+                   << " not found (set LANEGEO_DATA_DIR)";
+  }
+};
 
-  // 2. The full method: ATE ≤ 0.10 m, RPE translation ≤ 0.06 m, over (nearly) all frames.
+// The full method: ATE ≤ 0.10 m, RPE translation ≤ 0.06 m, over (nearly) all frames.
+TEST_P(OfflineRegression, FullMethodMeetsTheTargets) {
+  const auto& full = evaluated(GetParam()).of(kFull);
   EXPECT_GE(full.coverage, 0.95) << "the full method skipped frames";
   EXPECT_LE(full.ate_rmse_m, 0.10);
   EXPECT_LE(full.rpe_translation_mean_m, 0.06);
+}
 
-  // 3. The paper's findings: static DC-SAC jumps on straight roads, NN keeps an offset,
-  //    DCS and GNC (convex relaxation) land between the full method and static DC-SAC.
-  const auto& dcsac = errors("dcsac");
+// The paper's findings: static DC-SAC jumps on straight roads, NN keeps an offset, DCS and
+// GNC (convex relaxation) land between the full method and static DC-SAC.
+TEST_P(OfflineRegression, ReproducesThePapersFindings) {
+  const RegressionCase& c = GetParam();
+  const CaseResult& r = evaluated(c);
+  const auto& full = r.of(kFull);
+  const auto& dcsac = r.of("dcsac");
   if (c.straight_roads) {
     EXPECT_GE(dcsac.rpe_translation_mean_m, 10.0 * full.rpe_translation_mean_m);
   }
-  EXPECT_GE(errors("nn").ate_rmse_m, 5.0 * full.ate_rmse_m);
+  EXPECT_GE(r.of("nn").ate_rmse_m, 5.0 * full.ate_rmse_m);
   for (const char* between : {"dcs", "gnc"}) {
-    const auto& e = errors(between);
+    const auto& e = r.of(between);
     EXPECT_GT(e.ate_rmse_m, full.ate_rmse_m) << between;
     EXPECT_LT(e.ate_rmse_m, dcsac.ate_rmse_m) << between;
     EXPECT_GT(e.rpe_translation_mean_m, full.rpe_translation_mean_m) << between;

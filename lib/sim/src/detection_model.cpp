@@ -155,11 +155,13 @@ io::MapData DetectionSimulator::mapWithPaintedDashes() const {
   for (const core::MapMarking& m : map_.markings) next_id = std::max(next_id, m.id + 1);
   for (std::size_t m = 0; m < map_.markings.size(); ++m) {
     const core::MapMarking& marking = map_.markings[m];
-    if (marking.type != core::MarkingType::Dashed) {
+    const DashPattern& dp = pattern_[m];
+    // Not dashed, or nothing to cut (no length, no period): kept as it is.
+    if (marking.type != core::MarkingType::Dashed || marking.points.size() < 2 ||
+        !(dp.period_m() > 0.0) || !(cum_[m].back() > 0.0)) {
       out.markings.push_back(marking);
       continue;
     }
-    const DashPattern& dp = pattern_[m];
     const double length = cum_[m].back(), period = dp.period_m(), phase = phase_m_[m];
     // Dashes [phase + k P, phase + k P + dash] clipped to [0, length], k from the one that
     // may overlap the start; bounded by the marking's length.

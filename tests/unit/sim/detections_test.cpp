@@ -250,6 +250,22 @@ TEST(PaintedDashMap, EveryDashedMarkingBecomesItsDashesWithNewIds) {
   }
 }
 
+TEST(PaintedDashMap, DashedMarkingsWithNothingToCutAreKeptWhole) {
+  // A zero pattern (no period) and a marking of zero length cannot be cut into dashes.
+  DashPatternTable dashes;
+  io::MapData map;
+  map.markings.push_back({7, core::MarkingType::Dashed, {{0.0, 0.0}, {30.0, 0.0}}});
+  map.markings.push_back({8, core::MarkingType::Dashed, {{5.0, 3.0}, {5.0, 3.0}}});
+  dashes.by_marking_id[7] = DashPattern{0.0, 0.0};
+  const DetectionSimulator sim(map, dashes, noiseFree(), 5);
+  const io::MapData painted = sim.mapWithPaintedDashes();
+  ASSERT_EQ(painted.markings.size(), 2U);
+  EXPECT_EQ(painted.markings[0].id, 7U);
+  EXPECT_EQ(painted.markings[0].points, map.markings[0].points);
+  EXPECT_EQ(painted.markings[1].id, 8U);
+  EXPECT_EQ(painted.markings[1].points, map.markings[1].points);
+}
+
 TEST(PaintedDashMap, DashEndsCoincideWithTheDetectedDashes) {
   DashPatternTable dashes;
   const io::MapData map = mapForPainting(dashes);

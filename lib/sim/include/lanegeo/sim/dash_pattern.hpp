@@ -1,6 +1,8 @@
-// How a dashed marking is painted. The map (like one drawn from aerial imagery) holds a dashed
-// line as ONE continuous polyline of type Dashed; the detector sees the physical dashes. This
-// side table says, per map marking id, how long the dashes and gaps are.
+// How a dashed marking is painted. The network's map (as Lanelet2 draws it) holds a dashed
+// line as ONE continuous polyline of type Dashed; the detector sees the physical dashes, and
+// DetectionSimulator::mapWithPaintedDashes() turns the map into one marking per dash (as a
+// map annotated on aerial imagery has it). This side table says, per map marking id, how
+// long the dashes and gaps are.
 #pragma once
 
 #include <cstdint>

@@ -129,7 +129,8 @@ localizer:
     min_search_fraction: 0.5                # min(1, S_i/S_min) needed: informative scene
     min_inlier_ratio: 0.5                   # inliers / detection points for a confident jump
 
-  # StateConfig: INITIALIZING / TRACKING / DEGRADED / LOST (rule in localizer.hpp)
+  # StateConfig: INITIALIZING / TRACKING / DEGRADED / LOST (rule in localizer.hpp);
+  # INITIALIZING and DEGRADED search the full area Φ, LOST Φ · lost_search_scale
   state:
     min_inliers: 15                         # associations below: a bad frame
     init_frames: 5                          # good frames before TRACKING

@@ -18,7 +18,9 @@
 // hit the Φ_i bound: the true correction may lie outside the area. On a straight road a
 // small Φ_i is hit all the time without meaning anything (the graph still corrects the pose
 // from the NN associations). Frames without detections are neutral.
-//   INITIALIZING -> TRACKING after init_frames good frames;
+//   INITIALIZING: Φ_i = Φ (the full area: the prior is metres off at the start, more than a
+//          self-tuned area on a straight road could correct) -> TRACKING after init_frames
+//          good frames;
 //   any -> DEGRADED after degrade_after_frames consecutive bad frames: Φ_i = Φ (the full
 //          area, self-tuning overridden) to re-acquire the map;
 //   DEGRADED -> LOST after lost_after_frames consecutive bad frames: Φ_i = Φ · lost_search_scale;

@@ -222,6 +222,37 @@ TEST(Localizer, FullMethodConvergesThroughAnIntersection) {
   EXPECT_GT(e.covariance.determinant(), 0.0);
 }
 
+TEST(Localizer, SearchesTheFullAreaWhileInitializingThenSelfTunes) {
+  // A straight road: S ≈ 0, so a self-tuned Φ_i (Eq. 8) would be nearly zero. While
+  // INITIALIZING the full Φ = (5 m, 5 m, 0.2 rad) is searched instead (the prior may be
+  // metres off); once TRACKING, Φ_i is self-tuned again and smaller than Φ.
+  const std::vector<MapMarking> map = test::straightRoad(-100.0, 200.0);
+  const LocalizerConfig config = presetConfig("self_tuning_cov");
+  Localizer loc(config, 1);
+  loc.setMap(LaneMap::build(map));
+  std::mt19937_64 rng(11);
+  const SearchArea full = config.dcsac.maxArea();
+  bool tracked = false;
+  for (int k = 0; k < 30; ++k) {
+    const Pose2 truth{1.0 * k, 0.0, 0.0};
+    Frame f;
+    f.stamp = 1.0 + 0.1 * k;
+    f.prior = Pose2{0.0, 0.6, 0.0}.compose(truth);
+    f.markings = test::detect(map, truth, 0.02, rng);
+    const TrackingState before = loc.state();
+    const Estimate e = loc.process(f);
+    if (before == TrackingState::Initializing) {
+      EXPECT_EQ(e.search_area.x_m, full.x_m) << k;
+      EXPECT_EQ(e.search_area.y_m, full.y_m) << k;
+      EXPECT_EQ(e.search_area.yaw_rad, full.yaw_rad) << k;
+    } else if (before == TrackingState::Tracking) {
+      tracked = true;
+      EXPECT_LT(e.search_area.x_m, 0.5 * full.x_m) << k;
+    }
+  }
+  EXPECT_TRUE(tracked) << "never reached TRACKING";
+}
+
 TEST(Localizer, ResetForgetsTheTrack) {
   Localizer loc(presetConfig("nn"), 1);
   loc.setMap(LaneMap::build(test::straightRoad(0, 100)));

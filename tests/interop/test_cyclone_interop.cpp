@@ -51,12 +51,7 @@ void writeCycloneInput(const std::string& dataset_dir, const std::string& path) 
 
 TEST(CycloneInterop, PosesMatchLanegeosOwnClient) {
   TempDir tmp;
-  const std::string ds = tmp / "ds";
-  simulateDataset("rural", 7, ds);
-  ServiceConfigSpec spec;
-  spec.startup_map = ds + "/map.osm";
-  spec.allowed_dirs = {tmp.path()};
-  writeServiceConfig(tmp / "lanegeo.yaml", spec);
+  const std::string ds = simulateServedDataset(tmp, "rural", 7);
   const std::uint32_t domain = serviceTestDomain();
 
   {  // lanegeo's own client against a fresh service.

@@ -67,12 +67,11 @@ LaneMap::LaneMap(const std::vector<MapMarking>& markings, const LaneMapConfig& c
       warnings_.push_back("marking " + std::to_string(m.id) + ": cut at max_points_per_marking");
     markings_.push_back({m.id, m.type, points_.size(), pts.size()});
     const Polyline2& cp = clean.points;
-    double length = 0.0;
-    for (std::size_t k = 1; k < cp.size(); ++k) length += (cp[k] - cp[k - 1]).norm();
+    const double length = polylineLength(cp);
     if (m.type == MarkingType::Dashed) dashed_lengths.push_back(length);
     const bool paint_ends = m.type != MarkingType::Dashed || length <= config.max_dash_length_m;
-    ends_.push_back({MapEnd{cp.front(), (cp[0] - cp[1]).normalized(), paint_ends},
-                     MapEnd{cp.back(), (cp.back() - cp[cp.size() - 2]).normalized(), paint_ends}});
+    const std::array<Eigen::Vector2d, 2> out = outwardEndDirections(cp);
+    ends_.push_back({MapEnd{cp.front(), out[0], paint_ends}, MapEnd{cp.back(), out[1], paint_ends}});
     points_.insert(points_.end(), pts.begin(), pts.end());
   }
   if (points_.size() >= static_cast<std::size_t>(UINT32_MAX))

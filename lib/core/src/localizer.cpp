@@ -124,13 +124,13 @@ Localizer::Detections Localizer::prepareDetections(const Frame& f, Estimate& e) 
       continue;
     }
     const std::size_t room = std::min(in.max_points_per_polyline, in.max_points_per_frame - d.points.size());
+    const MarkingType type = in.use_marking_type ? f.markings[h].type : MarkingType::Unknown;
     std::vector<DalmrPoint> pts =
-        dalmrPoints(clean.points, static_cast<std::uint32_t>(d.clean_polylines.size()), dalmr, room,
-                    in.use_marking_type ? f.markings[h].type : MarkingType::Unknown);
+        dalmrPoints(clean.points, static_cast<std::uint32_t>(d.clean_polylines.size()), dalmr, room, type);
     for (const DalmrPoint& p : pts) d.max_range_m = std::max(d.max_range_m, p.position.norm());
     d.points.insert(d.points.end(), pts.begin(), pts.end());
     d.clean_polylines.push_back(std::move(clean.points));
-    d.types.push_back(in.use_marking_type ? f.markings[h].type : MarkingType::Unknown);
+    d.types.push_back(type);
   }
   if (e.counts.dropped_points > 0)
     e.warnings.push_back(std::to_string(e.counts.dropped_points) +

@@ -5,16 +5,9 @@
 #include <limits>
 
 #include "lanegeo/core/da_lmr.hpp"
+#include "lanegeo/core/polyline.hpp"
 
 namespace lanegeo::core {
-
-namespace {
-double length(const Polyline2& line) {
-  double l = 0.0;
-  for (std::size_t k = 1; k < line.size(); ++k) l += (line[k] - line[k - 1]).norm();
-  return l;
-}
-}  // namespace
 
 std::vector<MarkingEnd> detectedEnds(const std::vector<Polyline2>& polylines,
                                      const std::vector<MarkingType>& types,
@@ -35,13 +28,12 @@ std::vector<MarkingEnd> detectedEnds(const std::vector<Polyline2>& polylines,
   };
   for (std::size_t h = 0; h < polylines.size(); ++h) {
     const Polyline2& line = polylines[h];
-    if (line.size() < 2 || length(line) < config.min_polyline_length_m) continue;
+    if (line.size() < 2 || polylineLength(line) < config.min_polyline_length_m) continue;
     const MarkingType type = h < types.size() ? types[h] : MarkingType::Unknown;
     if (config.require_known_type && type == MarkingType::Unknown) continue;
-    const Eigen::Vector2d out0 = (line[0] - line[1]).normalized();
-    const Eigen::Vector2d out1 = (line.back() - line[line.size() - 2]).normalized();
-    if (insideView(line.front())) ends.push_back({line.front(), out0, type});
-    if (insideView(line.back())) ends.push_back({line.back(), out1, type});
+    const std::array<Eigen::Vector2d, 2> out = outwardEndDirections(line);
+    if (insideView(line.front())) ends.push_back({line.front(), out[0], type});
+    if (insideView(line.back())) ends.push_back({line.back(), out[1], type});
   }
   return ends;
 }

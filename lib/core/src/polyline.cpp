@@ -84,4 +84,9 @@ std::vector<Eigen::Vector2d> polylineTangents(const Polyline2& points) {
   return out;
 }
 
+std::array<Eigen::Vector2d, 2> outwardEndDirections(const Polyline2& points) {
+  const std::size_t n = points.size();
+  return {(points[0] - points[1]).normalized(), (points[n - 1] - points[n - 2]).normalized()};
+}
+
 }  // namespace lanegeo::core

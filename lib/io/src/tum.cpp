@@ -98,9 +98,9 @@ void TumWriter::write(const core::StampedPose& pose) {
   }
   last_stamp_ = pose.stamp;
   char buffer[160];
-  const double half = 0.5 * pose.pose.yaw;
-  std::snprintf(buffer, sizeof buffer, "%.9f %.6f %.6f 0 0 0 %.9f %.9f\n", pose.stamp,
-                pose.pose.x, pose.pose.y, std::sin(half), std::cos(half));
+  const TumRecord r = tumRecordOf(pose);
+  std::snprintf(buffer, sizeof buffer, "%.9f %.6f %.6f 0 0 0 %.9f %.9f\n", r.stamp, r.x, r.y,
+                r.qz, r.qw);
   out_ << buffer;
   if (!out_) throw IoError(path_, "", "write error");
 }

@@ -209,6 +209,17 @@ void simulateDataset(const std::string& scenario, std::uint64_t seed, const std:
   if (r.exit_code != 0) throw std::runtime_error("lanegeo sim failed: " + r.err);
 }
 
+std::string simulateServedDataset(const TempDir& tmp, const std::string& scenario,
+                                  std::uint64_t seed) {
+  const std::string ds = tmp / "ds";
+  simulateDataset(scenario, seed, ds);
+  ServiceConfigSpec spec;
+  spec.startup_map = ds + "/map.osm";
+  spec.allowed_dirs = {tmp.path()};
+  writeServiceConfig(tmp / "lanegeo.yaml", spec);
+  return ds;
+}
+
 double maxPositionDifference(const std::vector<core::StampedPose>& a,
                              const std::vector<core::StampedPose>& b, std::size_t* matched) {
   double worst = 0.0;

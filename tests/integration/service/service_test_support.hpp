@@ -124,6 +124,11 @@ std::uint64_t counter(const std::map<std::string, std::string>& diagnostics, con
 /// `lanegeo sim SCENARIO --seed SEED --out DIR` (a dataset directory with map.osm).
 void simulateDataset(const std::string& scenario, std::uint64_t seed, const std::string& dir);
 
+/// simulateDataset into `tmp`/ds, and `tmp`/lanegeo.yaml: a service config with that
+/// dataset's map as start-up map and `tmp` as the allowed dir. Returns the dataset dir.
+std::string simulateServedDataset(const TempDir& tmp, const std::string& scenario,
+                                  std::uint64_t seed);
+
 /// Largest position difference (m) between two trajectories over their common stamps
 /// (matched to 1 us); `matched` receives the number of common stamps.
 double maxPositionDifference(const std::vector<core::StampedPose>& a,

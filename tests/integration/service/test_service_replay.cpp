@@ -50,12 +50,7 @@ std::set<std::string> shmFiles() {
 
 TEST(ServiceReplay, SameTrajectoryAsOfflineRunAndEveryFrameAccountedFor) {
   TempDir tmp;
-  const std::string ds = tmp / "ds";
-  simulateDataset("rural", 3, ds);
-  ServiceConfigSpec spec;
-  spec.startup_map = ds + "/map.osm";
-  spec.allowed_dirs = {tmp.path()};
-  writeServiceConfig(tmp / "lanegeo.yaml", spec);
+  const std::string ds = simulateServedDataset(tmp, "rural", 3);
   const std::uint32_t domain = serviceTestDomain();
   ServiceUnderTest service(tmp / "lanegeo.yaml", tmp.path(), domain);
   ASSERT_TRUE(service.started()) << service.log();
@@ -101,12 +96,7 @@ TEST(ServiceReplay, SameTrajectoryAsOfflineRunAndEveryFrameAccountedFor) {
 
 TEST(ServiceReplay, SigtermDuringReplayIsCleanAndLeavesNoSharedMemory) {
   TempDir tmp;
-  const std::string ds = tmp / "ds";
-  simulateDataset("rural", 4, ds);
-  ServiceConfigSpec spec;
-  spec.startup_map = ds + "/map.osm";
-  spec.allowed_dirs = {tmp.path()};
-  writeServiceConfig(tmp / "lanegeo.yaml", spec);
+  const std::string ds = simulateServedDataset(tmp, "rural", 4);
   const std::set<std::string> shm_before = shmFiles();
   const std::uint32_t domain = serviceTestDomain();
   ServiceUnderTest service(tmp / "lanegeo.yaml", tmp.path(), domain);

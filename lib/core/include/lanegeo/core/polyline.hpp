@@ -2,6 +2,7 @@
 // signed / absolute delta angles between adjacent segments (the Δα of DA-LMR, Eq. 6).
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <vector>
 
@@ -38,5 +39,9 @@ std::vector<double> absoluteDeltaAngles(const Polyline2& points);
 
 /// Unit tangent at every point: direction of (p[l+1] - p[l-1]); one-sided at the ends.
 std::vector<Eigen::Vector2d> polylineTangents(const Polyline2& points);
+
+/// Unit directions pointing out of the line at its first and last point (p0 - p1 and
+/// p[n-1] - p[n-2]). Input must be clean with at least 2 points.
+std::array<Eigen::Vector2d, 2> outwardEndDirections(const Polyline2& points);
 
 }  // namespace lanegeo::core

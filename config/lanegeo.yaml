@@ -129,11 +129,51 @@ localizer:
     min_search_fraction: 0.5                # min(1, S_i/S_min) needed: informative scene
     min_inlier_ratio: 0.5                   # inliers / detection points for a confident jump
 
-  # StateConfig: INITIALIZING / TRACKING / DEGRADED / LOST (rule in localizer.hpp);
+  # DetectionHistoryConfig: the multi-frame submap (detection_history.hpp)
+  history:
+    window_s: 3.0                           # s, frames older than this are dropped
+    max_travel_m: 60.0                      # m, ... and frames farther back along the track
+    max_frames: 40                          # frames kept at most
+    points_per_frame: 24                    # DA-LMR points kept per frame
+    max_prior_step_m: 8.0                   # m, a larger prior step between frames clears it
+    max_prior_step_yaw_rad: 0.15            # rad, likewise in yaw
+    multi_frame_association: true           # sparse frames run DC-SAC over the stacked submap
+    sparse_below_points: 30                 # DA-LMR points below which a frame is sparse
+    max_submap_points: 200                  # stacked points DC-SAC sees, at most
+
+  # ReacquisitionConfig: wide, ambiguity-tested search while INITIALIZING, DEGRADED or
+  # LOST (reacquisition.hpp)
+  reacquisition:
+    enabled: true
+    period_frames: 5                        # one attempt per this many frames in doubt
+    min_frames: 1                           # frames (this one included) needed before an attempt
+    min_points: 40                          # stacked points needed
+    max_points: 120                         # stacked points scored
+    initial_extent_m: 6.0                   # m, search half-width when the doubt starts
+    growth_m_per_s: 3.0                     # m/s, widening per second in doubt
+    max_extent_m: 12.0                      # m, cap (and the width while INITIALIZING)
+    yaw_extent_rad: 0.25                    # rad, yaw searched (±)
+    coarse_step_m: 0.5                      # m, translation grid of the scan
+    max_yaw_step_rad: 0.02                  # rad, yaw grid at most
+    max_hypotheses: 80000                   # lattice coarsened to stay below
+    max_seeds: 600                          # level-1 hypotheses refined on the lattice
+    inlier_radius_m: 0.5                    # m, τ of the coarse score
+    fine_step_m: 0.1                        # m, grid of the refinement
+    fine_inlier_m: 0.3                      # m, τ of the refinement
+    field_cell_m: 0.2                       # m, distance-field cell
+    min_matched_fraction: 0.4               # 1 - best score at least
+    ambiguity_margin: 0.08                  # hypotheses within this score of the best tie
+    distinct_m: 1.5                         # m, tied hypotheses this far apart: ambiguous
+
+  # StateConfig: INITIALIZING / TRACKING / DEGRADED / LOST (tracking_state.hpp);
   # INITIALIZING and DEGRADED search the full area Φ, LOST Φ · lost_search_scale
   state:
-    min_inliers: 15                         # associations below: a bad frame
-    init_frames: 5                          # good frames before TRACKING
+    min_inliers: 15                         # associations that always make a good frame
+    min_inlier_ratio: 0.6                   # ... or this share of the frame's detection points
+    min_inliers_floor: 6                    # ... but never fewer associations than this
+    init_frames: 5                          # good frames before TRACKING (no re-acquisition)
+    init_requires_reacquisition: true       # the start is confirmed by a re-acquisition
+    init_fallback_frames: 50                # ... or after this many good frames
     degrade_after_frames: 5                 # consecutive bad frames -> DEGRADED (full Φ)
     lost_after_frames: 30                   # consecutive bad frames -> LOST (Φ widened)
     recover_after_frames: 3                 # consecutive good frames -> TRACKING

@@ -8,6 +8,11 @@ add_library(lanegeo_core
   src/local_map.cpp
   src/marking_ends.cpp
   src/localizer.cpp
+  src/localizer_steps.cpp
+  src/tracking_state.cpp
+  src/detection_history.cpp
+  src/distance_field.cpp
+  src/reacquisition.cpp
   src/localizer_config.cpp
   src/polyline.cpp
   src/pseudo_entropy.cpp

@@ -23,6 +23,7 @@ const char* toString(FrameStatus status) {
     case FrameStatus::OutsideMap: return "outside map";
     case FrameStatus::TooFewAssociations: return "too few associations";
     case FrameStatus::InternalError: return "internal error";
+    case FrameStatus::SolveFailed: return "solve failed";
   }
   return "unknown";
 }

@@ -12,25 +12,21 @@
 #include "lanegeo/core/marking_ends.hpp"
 #include "lanegeo/core/polyline.hpp"
 #include "lanegeo/core/pseudo_entropy.hpp"
+#include "step_clock.hpp"
 
 namespace lanegeo::core {
 
-namespace {
-using Clock = std::chrono::steady_clock;
-double msSince(Clock::time_point t) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
-}
-}  // namespace
-
-struct Localizer::Detections {
-  std::vector<DalmrPoint> points;       // vehicle frame
-  std::vector<Polyline2> clean_polylines;
-  std::vector<MarkingType> types;  // of clean_polylines (Unknown unless input.use_marking_type)
-  double max_range_m = 0.0;
-};
+using Clock = detail::StepClock;
+using detail::msSince;
 
 Localizer::Localizer(LocalizerConfig config, std::uint64_t seed)
-    : config_(std::move(config)), seed_(seed), rng_(seed), graph_(config_.graph) {
+    : config_(std::move(config)),
+      seed_(seed),
+      rng_(seed),
+      graph_(config_.graph),
+      history_(config_.history),
+      machine_(config_.state),
+      frames_since_attempt_(config_.reacquisition.period_frames) {
   validateConfig(config_);
 }
 
@@ -40,9 +36,12 @@ void Localizer::reset() {
   rng_.seed(seed_);
   corrections_.clear();
   graph_.clear();
+  history_.clear();
+  machine_.reset();
   has_last_ = false;
-  state_ = TrackingState::Initializing;
-  good_total_ = bad_run_ = good_run_ = 0;
+  doubt_since_stamp_ = 0.0;
+  frames_since_attempt_ = config_.reacquisition.period_frames;  // first attempt at once
+  reacquisition_note_.clear();
 }
 
 Estimate Localizer::process(const Frame& frame) noexcept {
@@ -71,7 +70,7 @@ Estimate Localizer::process(const Frame& frame) noexcept {
 bool Localizer::validate(const Frame& f, Estimate& e) const {
   e.pose = has_last_ ? last_estimate_ : f.prior;
   e.pose_valid = has_last_;
-  e.state = state_;
+  e.state = machine_.state();
   e.covariance = graph_.size() > 0 ? graph_.newestCovariance() : Eigen::Matrix3d::Identity();
   if (!std::isfinite(f.stamp)) {
     e.status = FrameStatus::InvalidStamp;
@@ -140,8 +139,9 @@ Localizer::Detections Localizer::prepareDetections(const Frame& f, Estimate& e) 
 
 SearchArea Localizer::searchArea(double s) const {
   const SearchArea phi = config_.dcsac.maxArea();
-  if (state_ == TrackingState::Lost) return phi.scaled(config_.state.lost_search_scale);
-  if (state_ == TrackingState::Degraded || state_ == TrackingState::Initializing ||
+  const TrackingState state = machine_.state();
+  if (state == TrackingState::Lost) return phi.scaled(config_.state.lost_search_scale);
+  if (state == TrackingState::Degraded || state == TrackingState::Initializing ||
       !config_.self_tuning.enabled)
     return phi;
   return selfTunedSearchArea(phi, s, config_.self_tuning.s_min_per_m);  // Eq. 8
@@ -151,153 +151,51 @@ void Localizer::processFrame(const Frame& f, Estimate& e) {
   auto t = Clock::now();
   if (!validate(f, e)) return;  // skipped: nothing of the track changes
   e.frame_used = true;
+  Step s;
   // 1 predict: x̄_i = x_{i-1} ⊕ Δx̂_{i-1,i}; the first frame starts from its prior.
-  const Pose2 predicted = has_last_ ? last_estimate_.compose(last_prior_.between(f.prior)) : f.prior;
+  s.predicted = has_last_ ? last_estimate_.compose(last_prior_.between(f.prior)) : f.prior;
   // 2 DA-LMR of the detections (Eq. 6) and pseudo-entropy (Eq. 7)
-  const Detections det = prepareDetections(f, e);
-  e.counts.detection_points = det.points.size();
-  e.pseudo_entropy_per_m = pseudoEntropy(det.clean_polylines, config_.self_tuning.entropy,
+  s.det = prepareDetections(f, e);
+  e.counts.detection_points = s.det.points.size();
+  e.pseudo_entropy_per_m = pseudoEntropy(s.det.clean_polylines, config_.self_tuning.entropy,
                                          config_.input.max_points_per_polyline);
-  // 3 search area (Eq. 8 or static), widened by the state machine
-  e.search_area = searchArea(e.pseudo_entropy_per_m);
-  e.timings.preprocess_ms = msSince(t);
-  t = Clock::now();
-  Pose2 initial = predicted;
-  std::vector<GraphLandmark> landmarks;
-  const double tau = config_.dcsac.inlier_threshold_m;
-  bool at_bound = false;
   // Self-tuning factor of Eq. 8 (1 for the static baselines): how informative the scene is.
   const double info_factor = config_.self_tuning.enabled
                                  ? selfTuningFactor(e.pseudo_entropy_per_m, config_.self_tuning.s_min_per_m)
                                  : 1.0;
-  const bool informative = info_factor >= config_.relocalization.min_search_fraction &&
-                           !config_.dcsac.maxArea().isZero();
-  if (!map_ || map_->empty()) {
-    e.status = FrameStatus::NoMap;
-  } else if (det.points.empty()) {
-    e.status = FrameStatus::NoDetections;
-  } else {
-    // 4 local map around x̄ (one k-d tree query) and DC-SAC / NN
-    const SearchArea& a = e.search_area;
-    const double radius = std::min(config_.input.local_map_max_radius_m,
-                                   det.max_range_m * (1.0 + a.yaw_rad) + std::hypot(a.x_m, a.y_m) + tau + 1.0);
-    local_map_.build(*map_, predicted.translation(), radius,
-                     std::max(1.0, tau + 0.5 * map_->config().dalmr.resample_step_m));
-    e.counts.local_map_points = local_map_.size();
-    if (local_map_.empty()) {
-      e.status = FrameStatus::OutsideMap;
-    } else {
-      const DcSacResult r = runDcSac(det.points, local_map_, predicted, a, config_.dcsac, rng_);
-      e.correction = r.correction;
-      e.dcsac_score = r.score;
-      e.counts.associations = e.counts.inliers = r.inliers;
-      e.counts.hypotheses = r.hypotheses_tried;
-      at_bound = r.at_search_bound && informative;
-      if (r.inliers < config_.state.min_inliers) {
-        e.status = FrameStatus::TooFewAssociations;
-      } else {
-        e.timings.association_ms = msSince(t);
-        t = Clock::now();
-        initial = predicted.compose(r.correction);
-        // 5 covariance: Σ_i = Ψ(ΔT window) (Eq. 9), Σ_ik = J Σ_i Jᵀ (Eqs. 11-12), world frame
-        Eigen::Matrix3d sigma_i = Eigen::Matrix3d::Identity();
-        if (config_.covariance.enabled) {
-          corrections_.push(r.correction, config_.covariance.window_frames);
-          sigma_i = corrections_.covariance(config_.covariance);
-        }
-        const Eigen::Matrix2d rot = initial.rotation();
-        const double fs = config_.covariance.fixed_sigma_m;
-        const auto covarianceOf = [&](const Eigen::Vector2d& d) -> Eigen::Matrix2d {
-          if (!config_.covariance.enabled) return fs * fs * Eigen::Matrix2d::Identity();
-          return rot * propagateCovariance(d, r.correction.yaw, sigma_i, config_.covariance.detection_sigma_m) *
-                 rot.transpose();
-        };
-        const std::size_t n = r.associations.size();
-        const std::size_t keep = std::min(n, config_.graph.max_landmarks_per_frame);
-        for (std::size_t k = 0; k < keep; ++k) {  // uniform stride over the associations
-          const Association& as = r.associations[k * n / keep];
-          GraphLandmark lm;
-          lm.detection = det.points[as.detection].position;
-          lm.landmark = as.landmark;
-          lm.normal = as.normal;
-          lm.covariance = covarianceOf(lm.detection);
-          landmarks.push_back(lm);
-        }
-        // Marking ends matched at the DC-SAC pose: point-to-point (marking_ends.hpp)
-        const std::vector<MarkingEnd> ends = detectedEnds(det.clean_polylines, det.types, config_.ends);
-        for (const EndMatch& m : matchEnds(ends, initial, *map_, config_.ends)) {
-          GraphLandmark lm;
-          lm.detection = m.detection;
-          lm.landmark = m.landmark;
-          lm.covariance = covarianceOf(m.detection);
-          lm.point_to_point = true;
-          landmarks.push_back(lm);
-          ++e.counts.end_landmarks;
-        }
-        e.counts.landmarks = landmarks.size();
-        e.timings.covariance_ms = msSince(t);
-        t = Clock::now();
-        // 6a relocalisation: a confident jump moves the whole window (rule in the header)
-        const RelocalizationConfig& rl = config_.relocalization;
-        const bool jump = r.correction.translation().norm() > rl.jump_translation_m ||
-                          std::abs(r.correction.yaw) > rl.jump_yaw_rad;
-        const bool confident = static_cast<double>(r.inliers) >=
-                               rl.min_inlier_ratio * static_cast<double>(det.points.size());
-        if (rl.enabled && informative && jump && confident && graph_.size() > 0) {
-          graph_.applyCorrection(initial.compose(predicted.inverse()));
-          e.relocalized = true;
-        }
-      }
-    }
-  }
-  if (e.timings.association_ms == 0.0) e.timings.association_ms = msSince(t);
-  t = Clock::now();
-  // 6b add the frame to the window graph (predict-only frames keep the odometry chain)
-  e.predict_only = landmarks.empty();
-  graph_.addFrame(f.stamp, f.prior, initial, std::move(landmarks));
-  const GraphSolveSummary gs = graph_.solve();
-  e.solver_iterations = gs.iterations;
-  e.pose = graph_.newestPose();
-  e.covariance = graph_.newestCovariance();
-  e.pose_valid = true;
-  e.timings.graph_ms = msSince(t);
-  has_last_ = true;
-  last_stamp_ = f.stamp;
-  last_prior_ = f.prior;
-  last_estimate_ = e.pose;
-  // 7 state machine
-  const bool had_detections = !det.points.empty() && e.status != FrameStatus::NoMap;
-  const bool good = e.status == FrameStatus::Ok && !e.predict_only && !at_bound;
-  updateState(e, had_detections, good);
+  s.informative = info_factor >= config_.relocalization.min_search_fraction &&
+                  !config_.dcsac.maxArea().isZero();
+  e.timings.preprocess_ms = msSince(t);
+  // 3 re-acquisition while the track is in doubt
+  reacquireIfDue(f, s, e);
+  // 4 search area (Eq. 8 or static, widened by the state), local map, DC-SAC / NN; 5 landmarks
+  e.search_area = searchArea(e.pseudo_entropy_per_m);
+  s.initial = s.predicted;
+  associate(s, e);
+  // 6 the window: add the frame (predict-only frames keep the odometry chain), solve
+  solveWindow(f, s, e);
+  // 7 state machine and report
+  report(s, e);
 }
 
-void Localizer::updateState(Estimate& e, bool had_detections, bool good) {
-  const StateConfig& s = config_.state;
-  if (had_detections) {
-    if (good) {
-      ++good_total_;
-      ++good_run_;
-      bad_run_ = 0;
-    } else {
-      ++bad_run_;
-      good_run_ = 0;
-    }
+void Localizer::report(const Step& s, Estimate& e) {
+  const bool had_detections = !s.det.points.empty() && e.status != FrameStatus::NoMap;
+  FrameQuality q = FrameQuality::Neutral;
+  if (had_detections)
+    q = e.status == FrameStatus::Ok && !e.predict_only && !s.at_bound ? FrameQuality::Good : FrameQuality::Bad;
+  const TrackingState before = machine_.state();
+  const TrackingState after = machine_.update(q, e.reacquired, config_.reacquisition.enabled);
+  if (before == TrackingState::Tracking && after != TrackingState::Tracking) {
+    doubt_since_stamp_ = e.stamp;
+    frames_since_attempt_ = config_.reacquisition.period_frames;  // first attempt at once
   }
-  const TrackingState before = state_;
-  if (bad_run_ >= s.lost_after_frames) state_ = TrackingState::Lost;
-  else if (bad_run_ >= s.degrade_after_frames && state_ != TrackingState::Lost) state_ = TrackingState::Degraded;
-  else if ((state_ == TrackingState::Degraded || state_ == TrackingState::Lost) && good_run_ >= s.recover_after_frames)
-    state_ = TrackingState::Tracking;
-  else if (state_ == TrackingState::Initializing && good_total_ >= s.init_frames)
-    state_ = TrackingState::Tracking;
-  e.state = state_;
+  e.state = after;
   std::string reason = e.status == FrameStatus::Ok ? "ok" : std::string(toString(e.status)) + ": predict-only";
   if (e.relocalized) reason += "; relocalised (window moved by a confident DC-SAC jump)";
-  if (state_ == TrackingState::Degraded)
-    reason += "; DEGRADED after " + std::to_string(bad_run_) + " bad frames (too few inliers, no map or ΔT* at the search bound): full search area";
-  if (state_ == TrackingState::Lost)
-    reason += "; LOST after " + std::to_string(bad_run_) + " bad frames: widened search area";
-  if (before != state_) reason += std::string("; state ") + toString(before) + " -> " + toString(state_);
+  if (e.reacquired || (after != TrackingState::Tracking && !reacquisition_note_.empty()))
+    reason += "; " + reacquisition_note_;
+  if (after != TrackingState::Tracking) reason += "; " + machine_.describe();
+  if (before != after) reason += std::string("; state ") + toString(before) + " -> " + toString(after);
   e.reason = reason;
 }
 

@@ -22,6 +22,8 @@ LocalizerConfig presetConfig(const std::string& name) {
   c.self_tuning.enabled = false;
   c.covariance.enabled = false;
   c.graph.point_to_line = false;
+  c.reacquisition.enabled = false;  // ours, not the paper's
+  c.history.multi_frame_association = false;
   if (name == "nn") {
     c.dcsac.search_x_m = c.dcsac.search_y_m = c.dcsac.search_yaw_rad = 0.0;  // Φ = 0
     c.relocalization.enabled = false;
@@ -91,10 +93,9 @@ void validateConfig(const LocalizerConfig& c) {
   require(finiteNonNeg(c.ends.min_polyline_length_m), "ends.min_polyline_length_m", "must be >= 0");
   require(std::isfinite(c.ends.min_direction_cos) && std::abs(c.ends.min_direction_cos) <= 1.0,
           "ends.min_direction_cos", "must be in [-1, 1]");
-  require(c.state.min_inliers >= 3, "state.min_inliers", "must be >= 3");
-  require(c.state.lost_after_frames > c.state.degrade_after_frames, "state.lost_after_frames",
-          "must exceed state.degrade_after_frames");
-  require(finitePos(c.state.lost_search_scale), "state.lost_search_scale", "must be > 0");
+  validateStateConfig(c.state);
+  validateDetectionHistoryConfig(c.history);
+  validateReacquisitionConfig(c.reacquisition);
   require(c.input.max_points_per_polyline >= 2, "input.max_points_per_polyline", "must be >= 2");
   require(c.input.max_points_per_frame >= 2, "input.max_points_per_frame", "must be >= 2");
   require(finitePos(c.input.max_detection_range_m), "input.max_detection_range_m", "must be > 0");

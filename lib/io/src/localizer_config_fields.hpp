@@ -78,8 +78,43 @@ void visitLocalizerFields(core::LocalizerConfig& c, Visitor&& v) {
   v("relocalization.min_search_fraction", c.relocalization.min_search_fraction);
   v("relocalization.min_inlier_ratio", c.relocalization.min_inlier_ratio);
 
+  v("history.window_s", c.history.window_s);
+  v("history.max_travel_m", c.history.max_travel_m);
+  v("history.max_frames", c.history.max_frames);
+  v("history.points_per_frame", c.history.points_per_frame);
+  v("history.max_prior_step_m", c.history.max_prior_step_m);
+  v("history.max_prior_step_yaw_rad", c.history.max_prior_step_yaw_rad);
+  v("history.multi_frame_association", c.history.multi_frame_association);
+  v("history.sparse_below_points", c.history.sparse_below_points);
+  v("history.max_submap_points", c.history.max_submap_points);
+
+  v("reacquisition.enabled", c.reacquisition.enabled);
+  v("reacquisition.period_frames", c.reacquisition.period_frames);
+  v("reacquisition.min_frames", c.reacquisition.min_frames);
+  v("reacquisition.min_points", c.reacquisition.min_points);
+  v("reacquisition.max_points", c.reacquisition.max_points);
+  v("reacquisition.initial_extent_m", c.reacquisition.initial_extent_m);
+  v("reacquisition.growth_m_per_s", c.reacquisition.growth_m_per_s);
+  v("reacquisition.max_extent_m", c.reacquisition.max_extent_m);
+  v("reacquisition.yaw_extent_rad", c.reacquisition.yaw_extent_rad);
+  v("reacquisition.coarse_step_m", c.reacquisition.coarse_step_m);
+  v("reacquisition.max_yaw_step_rad", c.reacquisition.max_yaw_step_rad);
+  v("reacquisition.max_hypotheses", c.reacquisition.max_hypotheses);
+  v("reacquisition.max_seeds", c.reacquisition.max_seeds);
+  v("reacquisition.inlier_radius_m", c.reacquisition.inlier_radius_m);
+  v("reacquisition.fine_step_m", c.reacquisition.fine_step_m);
+  v("reacquisition.fine_inlier_m", c.reacquisition.fine_inlier_m);
+  v("reacquisition.field_cell_m", c.reacquisition.field_cell_m);
+  v("reacquisition.min_matched_fraction", c.reacquisition.min_matched_fraction);
+  v("reacquisition.ambiguity_margin", c.reacquisition.ambiguity_margin);
+  v("reacquisition.distinct_m", c.reacquisition.distinct_m);
+
   v("state.min_inliers", c.state.min_inliers);
+  v("state.min_inlier_ratio", c.state.min_inlier_ratio);
+  v("state.min_inliers_floor", c.state.min_inliers_floor);
   v("state.init_frames", c.state.init_frames);
+  v("state.init_requires_reacquisition", c.state.init_requires_reacquisition);
+  v("state.init_fallback_frames", c.state.init_fallback_frames);
   v("state.degrade_after_frames", c.state.degrade_after_frames);
   v("state.lost_after_frames", c.state.lost_after_frames);
   v("state.recover_after_frames", c.state.recover_after_frames);

@@ -25,6 +25,7 @@ enum class FrameStatus : std::uint8_t {
   OutsideMap,          // no map point near the predicted pose: predict-only
   TooFewAssociations,  // fewer than state.min_inliers associations: predict-only
   InternalError,       // an exception inside the method: state reset, frame skipped
+  SolveFailed,         // the window solve gave no usable solution: pose not valid
 };
 
 const char* toString(TrackingState state);
@@ -40,6 +41,8 @@ struct EstimateCounts {
   std::size_t end_landmarks = 0;      // of which marking ends (point-to-point)
   std::size_t inliers = 0;            // = associations (DC-SAC inliers of ΔT*)
   std::size_t hypotheses = 0;         // DC-SAC hypotheses scored
+  std::size_t submap_points = 0;      // stacked multi-frame points used (0: this frame only)
+  std::size_t reacquisition_hypotheses = 0;  // re-acquisition scan hypotheses (0: none run)
 };
 
 struct StepTimings {  // wall time per step (ms)
@@ -47,6 +50,7 @@ struct StepTimings {  // wall time per step (ms)
   double association_ms = 0.0;  // local map + DC-SAC / NN
   double covariance_ms = 0.0;   // Ψ and propagation
   double graph_ms = 0.0;        // window graph solve + covariance
+  double reacquisition_ms = 0.0;  // re-acquisition scan (0 when none ran)
   double total_ms = 0.0;
 };
 
@@ -58,6 +62,7 @@ struct Estimate {
   bool frame_used = false;            // false: frame skipped (state untouched)
   bool predict_only = false;          // pose from odometry only (no landmarks this frame)
   bool relocalized = false;           // the window was moved by a confident DC-SAC jump
+  bool reacquired = false;            // the window was moved by an accepted re-acquisition
   TrackingState state = TrackingState::Initializing;
   FrameStatus status = FrameStatus::Ok;
   std::string reason;                 // human-readable status / state explanation

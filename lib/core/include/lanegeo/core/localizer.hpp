@@ -1,30 +1,34 @@
 // The per-frame facade of the method. One Localizer per vehicle; not thread-safe itself,
 // but many Localizers may share one std::shared_ptr<const LaneMap>.
 //
-// Per frame (process):
+// Per frame (process), each step a function of its own:
 //   1 validate (stamp order, prior), predict x̄_i = x_{i-1} ⊕ (x̂_{i-1}⁻¹ x̂_i)
 //   2 clean detections, DA-LMR (Eq. 6), pseudo-entropy S_i (Eq. 7)
-//   3 search area Φ_i = Φ · min(1, S_i / S_min) (Eq. 8) or static Φ (baselines), widened
-//     by the state machine
-//   4 local map around x̄_i (k-d tree), DC-SAC / NN -> ΔT*, associations
-//   5 Σ_i = Ψ(ΔT_{i-W..i}) (Eq. 9), Σ_ik = J Σ_i Jᵀ (Eqs. 11-12), or a fixed sigma
-//   6 relocalisation if ΔT* is a confident jump, add the frame to the window, solve
-//   7 state machine, Estimate
+//   3 re-acquire (reacquisition.hpp) while the track is in doubt (INITIALIZING, DEGRADED,
+//     LOST): an exhaustive, ambiguity-tested search over the multi-frame submap
+//     (detection_history.hpp), growing with the time in doubt; an accepted answer moves
+//     x̄, the window and the history, and the state becomes TRACKING
+//   4 search area Φ_i = Φ · min(1, S_i / S_min) (Eq. 8) or static Φ (baselines), widened
+//     by the state machine; local map around x̄_i, DC-SAC / NN -> ΔT*, associations. A
+//     sparse frame (< history.sparse_below_points) runs DC-SAC over the stacked submap
+//     (multi-frame association); its own points are associated under that ΔT*
+//   5 landmarks: Σ_i = Ψ(ΔT_{i-W..i}) (Eq. 9), Σ_ik = R(θ̄) J Σ_i Jᵀ R(θ̄)ᵀ (Eqs. 11-12) or
+//     a fixed σ; residuals (window_graph.hpp): point-to-line for every associated
+//     detection point (subsampled), point-to-point for matched marking ends
+//     (marking_ends.hpp); relocalisation if ΔT* is a confident jump
+//   6 add the frame to the window, solve; an unusable solve is reported (SolveFailed) and
+//     its pose is not valid
+//   7 report: frame quality -> TrackingStateMachine (tracking_state.hpp), Estimate
 //
 // A scene is "informative" when its self-tuning factor min(1, S_i / S_min) is at least
 // relocalization.min_search_fraction (always, for the static baselines).
-// State rule. A frame is "bad" when it had detections but yielded fewer than
-// state.min_inliers associations, found no map nearby, or (informative scenes only) its ΔT*
-// hit the Φ_i bound: the true correction may lie outside the area. On a straight road a
-// small Φ_i is hit all the time without meaning anything (the graph still corrects the pose
-// from the NN associations). Frames without detections are neutral.
-//   INITIALIZING: Φ_i = Φ (the full area: the prior is metres off at the start, more than a
-//          self-tuned area on a straight road could correct) -> TRACKING after init_frames
-//          good frames;
-//   any -> DEGRADED after degrade_after_frames consecutive bad frames: Φ_i = Φ (the full
-//          area, self-tuning overridden) to re-acquire the map;
-//   DEGRADED -> LOST after lost_after_frames consecutive bad frames: Φ_i = Φ · lost_search_scale;
-//   DEGRADED / LOST -> TRACKING after recover_after_frames consecutive good frames.
+// Frame quality: Good when it associated enough (enoughAssociations: an absolute minimum,
+// or a share of the frame's points for sparse frames), solved, and (informative scenes
+// only) ΔT* did not hit the Φ_i bound (the true correction may lie outside the area; on a
+// straight road a small Φ_i is hit all the time without meaning anything); Bad when it
+// had detections but was not good; Neutral without detections.
+// Search area per state: INITIALIZING and DEGRADED Φ (the full area), LOST
+// Φ · lost_search_scale, TRACKING self-tuned (Eq. 8).
 // Relocalisation: in an informative scene (never because of a widened search: a full-area
 // search on a straight road aliases along the road),
 // ΔT* exceeds jump_translation_m or jump_yaw_rad, and inliers ≥ min_inlier_ratio of the
@@ -35,13 +39,18 @@
 #include <cstdint>
 #include <memory>
 #include <random>
+#include <vector>
 
 #include "lanegeo/core/covariance.hpp"
+#include "lanegeo/core/dc_sac.hpp"
+#include "lanegeo/core/detection_history.hpp"
+#include "lanegeo/core/distance_field.hpp"
 #include "lanegeo/core/estimate.hpp"
 #include "lanegeo/core/lane_map.hpp"
 #include "lanegeo/core/local_map.hpp"
 #include "lanegeo/core/localizer_config.hpp"
 #include "lanegeo/core/marking.hpp"
+#include "lanegeo/core/tracking_state.hpp"
 #include "lanegeo/core/window_graph.hpp"
 
 namespace lanegeo::core {
@@ -57,33 +66,57 @@ class Localizer {
   void setMap(std::shared_ptr<const LaneMap> map);
   /// Never throws; every problem is reported in the Estimate.
   Estimate process(const Frame& frame) noexcept;
-  /// Forgets the track (window, Ψ window, state) and re-seeds the random engine.
+  /// Forgets the track (window, Ψ window, history, state) and re-seeds the random engine.
   void reset();
 
   const LocalizerConfig& config() const { return config_; }
-  TrackingState state() const { return state_; }
+  TrackingState state() const { return machine_.state(); }
 
  private:
-  struct Detections;
+  struct Detections {
+    std::vector<DalmrPoint> points;  // vehicle frame
+    std::vector<Polyline2> clean_polylines;
+    std::vector<MarkingType> types;  // of clean_polylines (Unknown unless input.use_marking_type)
+    double max_range_m = 0.0;
+  };
+  struct Step {  // the frame in flight
+    Pose2 predicted;       // x̄ (moved by an accepted re-acquisition)
+    Detections det;
+    bool informative = false;
+    bool at_bound = false;
+    bool solve_failed = false;
+    Pose2 initial;         // x̄ ⊕ ΔT*: the new pose's initial estimate
+    std::vector<GraphLandmark> landmarks;
+  };
   void processFrame(const Frame& frame, Estimate& e);
   bool validate(const Frame& frame, Estimate& e) const;
   Detections prepareDetections(const Frame& frame, Estimate& e) const;
+  void reacquireIfDue(const Frame& frame, Step& s, Estimate& e);
   SearchArea searchArea(double s) const;
-  void updateState(Estimate& e, bool had_detections, bool good);
+  void associate(Step& s, Estimate& e);
+  void addLandmarks(const DcSacResult& r, Step& s, Estimate& e);
+  void relocalizeIfConfident(const DcSacResult& r, Step& s, Estimate& e);
+  void moveTrack(const Pose2& world_correction);
+  void solveWindow(const Frame& frame, Step& s, Estimate& e);
+  void report(const Step& s, Estimate& e);
 
   LocalizerConfig config_;
   std::uint64_t seed_;
   std::mt19937_64 rng_;
   std::shared_ptr<const LaneMap> map_;
   LocalMap local_map_;
+  DistanceField field_;
   CorrectionWindow corrections_;
   WindowGraph graph_;
+  DetectionHistory history_;
+  TrackingStateMachine machine_;
   bool has_last_ = false;
   double last_stamp_ = 0.0;
   Pose2 last_prior_;
   Pose2 last_estimate_;
-  TrackingState state_ = TrackingState::Initializing;
-  std::size_t good_total_ = 0, bad_run_ = 0, good_run_ = 0;
+  double doubt_since_stamp_ = 0.0;       // stamp at which the state left TRACKING
+  std::size_t frames_since_attempt_;      // frames since the last re-acquisition attempt
+  std::string reacquisition_note_;        // the last attempt's outcome, for the reason
 };
 
 }  // namespace lanegeo::core

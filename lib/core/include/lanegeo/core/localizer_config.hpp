@@ -7,9 +7,12 @@
 
 #include "lanegeo/core/covariance.hpp"
 #include "lanegeo/core/dc_sac.hpp"
+#include "lanegeo/core/detection_history.hpp"
 #include "lanegeo/core/lane_map.hpp"
 #include "lanegeo/core/marking_ends.hpp"
 #include "lanegeo/core/pseudo_entropy.hpp"
+#include "lanegeo/core/reacquisition.hpp"
+#include "lanegeo/core/tracking_state.hpp"
 #include "lanegeo/core/window_graph.hpp"
 
 namespace lanegeo::core {
@@ -31,16 +34,6 @@ struct RelocalizationConfig {
   double jump_yaw_rad = 0.02;       // |ΔT*| yaw that counts as a jump (rad)
   double min_search_fraction = 0.5; // only when min(1, S_i/S_min) ≥ this (informative scene)
   double min_inlier_ratio = 0.5;    // inliers / detection points for a confident jump
-};
-
-/// State machine (see localizer.hpp for the rule).
-struct StateConfig {
-  std::size_t min_inliers = 15;          // fewer associations = a bad frame
-  std::size_t init_frames = 5;           // good frames before INITIALIZING -> TRACKING
-  std::size_t degrade_after_frames = 5;  // K consecutive bad frames -> DEGRADED (full Φ)
-  std::size_t lost_after_frames = 30;    // consecutive bad frames -> LOST (Φ widened)
-  std::size_t recover_after_frames = 3;  // consecutive good frames -> TRACKING
-  double lost_search_scale = 2.0;        // Φ multiplier while LOST
 };
 
 /// Input validation and caps (item 8).
@@ -66,7 +59,9 @@ struct LocalizerConfig {
   WindowGraphConfig graph;
   MarkingEndConfig ends;  // marking ends as along-track landmarks (marking_ends.hpp)
   RelocalizationConfig relocalization;
-  StateConfig state;
+  DetectionHistoryConfig history;      // the multi-frame submap (detection_history.hpp)
+  ReacquisitionConfig reacquisition;   // wide search when in doubt (reacquisition.hpp)
+  StateConfig state;                   // tracking_state.hpp
   InputConfig input;
 };
 

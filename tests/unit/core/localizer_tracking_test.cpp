@@ -1,0 +1,122 @@
+// The Localizer's tracking over whole synthetic drives: a start further off than Φ, a
+// kidnapped prior, sparse frames, a failed solve (issue 10, items 1 and 6).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "core_test_scenes.hpp"
+#include "lanegeo/core/localizer.hpp"
+
+namespace lanegeo::core {
+namespace {
+
+using test::line;
+
+/// A two-lane road along x drawn as aerial imagery draws it: solid edge lines at ±3.5 m,
+/// the centre line as 3 m dashes every 9 m, and a stop line across each lane every 150 m.
+std::vector<MapMarking> paintedRoad(double x0, double x1) {
+  std::vector<MapMarking> m = {{1, MarkingType::Solid, line({x0, -3.5}, {x1, -3.5}, 2.0)},
+                               {2, MarkingType::Solid, line({x0, 3.5}, {x1, 3.5}, 2.0)}};
+  std::uint64_t id = 10;
+  for (double x = x0; x + 3.0 <= x1; x += 9.0)
+    m.push_back({id++, MarkingType::Dashed, line({x, 0.0}, {x + 3.0, 0.0}, 1.0)});
+  for (double x = x0 + 75.0; x < x1; x += 150.0) {
+    m.push_back({id++, MarkingType::Solid, line({x, -3.3}, {x, -0.2}, 0.5)});
+    m.push_back({id++, MarkingType::Solid, line({x + 12.0, 0.2}, {x + 12.0, 3.3}, 0.5)});
+  }
+  return m;
+}
+
+struct Drive {
+  std::vector<Pose2> truth;
+  std::vector<Estimate> estimates;
+};
+
+/// Drives along the road's right lane (y = -1.75) at 10 m/s for `frames` frames at 10 Hz;
+/// the prior is the truth plus the world offset `bias(k)`.
+template <class Bias>
+Drive run(Localizer& loc, const std::vector<MapMarking>& map, int frames, Bias bias,
+          double keep_points = 1.0) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  Drive d;
+  for (int k = 0; k < frames; ++k) {
+    const Pose2 truth{-400.0 + 1.0 * k, -1.75, 0.0};
+    const Pose2 b = bias(k);
+    Frame f;
+    f.stamp = 0.1 * k;
+    f.prior = Pose2{truth.x + b.x, truth.y + b.y, normalizeAngle(truth.yaw + b.yaw)};
+    for (DetectedMarking& m : test::detect(map, truth, 0.05, rng))
+      if (u(rng) < keep_points) f.markings.push_back(std::move(m));
+    d.truth.push_back(truth);
+    d.estimates.push_back(loc.process(f));
+  }
+  return d;
+}
+
+double lateralError(const Drive& d, std::size_t k) { return d.estimates[k].pose.y - d.truth[k].y; }
+
+TEST(LocalizerTracking, StartTwoLanesOffIsReacquiredInTheRightLane) {
+  const std::vector<MapMarking> map = paintedRoad(-500.0, 500.0);
+  Localizer loc(presetConfig("self_tuning_cov"), 3);
+  loc.setMap(std::make_shared<LaneMap>(map));
+  // 6.5 m across (more than Φ's 5 m; the left edge line lies on the right one at 7 m),
+  // 2 m along, constant.
+  const Drive d = run(loc, map, 200, [](int) { return Pose2{2.0, 6.5, 0.0}; });
+  std::size_t first_tracking = d.estimates.size();
+  for (std::size_t k = 0; k < d.estimates.size(); ++k)
+    if (d.estimates[k].state == TrackingState::Tracking) {
+      first_tracking = k;
+      break;
+    }
+  ASSERT_LT(first_tracking, 50U) << "never TRACKING; last reason: " << d.estimates.back().reason;
+  // From TRACKING on, never in another lane, and at the end within centimetres.
+  for (std::size_t k = first_tracking; k < d.estimates.size(); ++k)
+    ASSERT_LT(std::abs(lateralError(d, k)), 0.5) << "frame " << k << ": " << d.estimates[k].reason;
+  EXPECT_LT(std::abs(lateralError(d, d.estimates.size() - 1)), 0.1);
+  EXPECT_LT(std::abs(d.estimates.back().pose.x - d.truth.back().x), 0.5);  // dashes and stop lines
+}
+
+TEST(LocalizerTracking, KidnappedPriorIsTrackedAgainWithinFiveSeconds) {
+  const std::vector<MapMarking> map = paintedRoad(-500.0, 500.0);
+  Localizer loc(presetConfig("self_tuning_cov"), 3);
+  loc.setMap(std::make_shared<LaneMap>(map));
+  // At frame 200 the prior jumps by 10 m and 0.2 rad and stays there.
+  const Drive d = run(loc, map, 500, [](int k) {
+    return k < 200 ? Pose2{0.8, 0.4, 0.0} : Pose2{0.8 + 6.0, 0.4 + 8.0, 0.2};
+  });
+  ASSERT_EQ(d.estimates[199].state, TrackingState::Tracking) << d.estimates[199].reason;
+  std::size_t back = d.estimates.size();
+  for (std::size_t k = 200; k < d.estimates.size(); ++k) {
+    const Estimate& e = d.estimates[k];
+    // test::detect leaves out the last sample of each marking, so every detected dash is
+    // short by its sample step: along the road this scene holds the estimate ~0.5 m off
+    // before the kidnap as well; across the road and in yaw it is exact.
+    if (e.state == TrackingState::Tracking && std::abs(lateralError(d, k)) < 0.3 &&
+        std::abs(e.pose.x - d.truth[k].x) < 1.0 && std::abs(e.pose.yaw) < 0.01) {
+      back = k;
+      break;
+    }
+  }
+  ASSERT_LT(back, 250U) << "not tracking 5 s after the kidnap; reason at +5 s: " << d.estimates[250].reason;
+  for (std::size_t k = back; k < d.estimates.size(); ++k)
+    ASSERT_LT(std::abs(lateralError(d, k)), 0.5) << "frame " << k << ": " << d.estimates[k].reason;
+  EXPECT_EQ(d.estimates.back().state, TrackingState::Tracking);
+}
+
+TEST(LocalizerTracking, SparseFramesKeepTracking) {
+  // One marking in three, at random: 8-20 points a frame, far below state.min_inliers.
+  const std::vector<MapMarking> map = paintedRoad(-500.0, 500.0);
+  Localizer loc(presetConfig("self_tuning_cov"), 3);
+  loc.setMap(std::make_shared<LaneMap>(map));
+  const Drive d = run(loc, map, 300, [](int) { return Pose2{1.0, 1.0, 0.0}; }, 0.35);
+  std::size_t lost = 0;
+  for (std::size_t k = 60; k < d.estimates.size(); ++k)
+    if (d.estimates[k].state == TrackingState::Lost) ++lost;
+  EXPECT_EQ(lost, 0U) << d.estimates.back().reason;
+  EXPECT_LT(std::abs(lateralError(d, d.estimates.size() - 1)), 0.1);
+}
+
+}  // namespace
+}  // namespace lanegeo::core

@@ -1,5 +1,6 @@
 // `lanegeo run`: runs one method over a dataset directory frame by frame and writes
-// DIR/estimate.tum and DIR/frames.csv.
+// DIR/estimate.tum and DIR/frames.csv (with the pose covariance the service would publish,
+// columns cov_xx, cov_xy, cov_yy, cov_yawyaw; frame_log.hpp).
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -86,9 +87,13 @@ void runRun(const RunOptions& o) {
             << " frames (" << result.frames_without_prior << " without prior), "
             << result.estimate.size() << " poses, " << result.wall_time_s << " s\n";
   if (in.groundtruth) {
-    const auto e = eval::evaluateTrajectory(result.estimate, *in.groundtruth);
+    const auto e = eval::evaluateTrajectory(result.estimate, result.estimate_covariance,
+                                            *in.groundtruth);
     std::cout << "ATE " << e.ate_rmse_m << " m, RPE " << e.rpe_translation_mean_m << " m / "
-              << e.rpe_rotation_mean_deg << " deg, coverage " << 100.0 * e.coverage << " %\n";
+              << e.rpe_rotation_mean_deg << " deg, coverage " << 100.0 * e.coverage << " %\n"
+              << "lateral RMSE " << e.lateral_rmse_m << " m, longitudinal RMSE "
+              << e.longitudinal_rmse_m << " m, mean NEES " << e.nees_mean << ", "
+              << 100.0 * e.ellipse95_share << " % inside the 95 % ellipse\n";
   }
   std::cout << "wrote " << (out / "estimate.tum").string() << " and "
             << (out / "frames.csv").string() << "\n";

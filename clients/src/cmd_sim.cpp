@@ -1,5 +1,5 @@
-// `lanegeo sim`: simulates a drive (a named scenario, or a drive over a map file) and writes
-// it as a dataset directory (shared/docs/dataset-format.md).
+// `lanegeo sim`: simulates a drive (a named scenario, or a drive over a map file) with a
+// noise profile and writes it as a dataset directory (shared/docs/dataset-format.md).
 #include <filesystem>
 #include <iostream>
 #include <stdexcept>
@@ -13,6 +13,7 @@
 #include "lanegeo/io/map_writer.hpp"
 #include "lanegeo/io/tum.hpp"
 #include "lanegeo/sim/drive_simulator.hpp"
+#include "lanegeo/sim/noise_profiles.hpp"
 #include "lanegeo/sim/scenarios.hpp"
 #include "sim_inputs.hpp"
 
@@ -24,6 +25,8 @@ struct SimOptions {
   std::uint64_t seed = sim::kDefaultScenarioSeed;
   std::string out_dir;
   MapDriveOptions map_drive;
+  bool length_given = false;  // --km / --speed-kmh on the command line: they also cut or
+  bool speed_given = false;   //   slow down a named scenario
 };
 
 /// Writes `drive` as a dataset: map.osm (local projection: local_x/local_y, lat/lon from
@@ -61,8 +64,12 @@ void runSim(const SimOptions& o) {
   io::GeoPoint origin = kGeneratedNetworkOrigin;
   try {
     if (!o.scenario.empty()) {
-      drive = sim::simulateScenario(o.scenario, o.seed);
-      name = o.scenario + "-" + std::to_string(o.seed);
+      const std::string scenario = withNoiseProfile(o.scenario, o.map_drive.noise);
+      sim::ScenarioOptions options;
+      if (o.length_given) options.length_km = o.map_drive.length_km;
+      if (o.speed_given) options.speed_limit_kmh = o.map_drive.speed_limit_kmh;
+      drive = sim::simulateScenario(scenario, o.seed, options);
+      name = scenario + "-" + std::to_string(o.seed);
     } else {
       drive = simulateOverMap(o.map_drive, o.seed);
       origin = o.map_drive.origin;
@@ -92,8 +99,16 @@ void addSimCommand(CLI::App& app) {
   cmd->add_option("scenario", opts->scenario, "Scenario: " + scenarioList());
   cmd->add_option("--seed", opts->seed, "Random seed (deterministic output per seed)");
   cmd->add_option("--out", opts->out_dir, "Dataset directory to write")->required();
+  cmd->add_option("--noise", opts->map_drive.noise,
+                  "Noise profile: " + noiseProfileList() + " (same as a +NOISE suffix)")
+      ->check(CLI::IsMember(sim::noiseProfileNames()))
+      ->capture_default_str();
   addMapDriveOptions(*cmd, opts->map_drive);
-  cmd->callback([opts] { runSim(*opts); });
+  cmd->callback([opts, cmd] {
+    opts->length_given = cmd->count("--km") > 0;
+    opts->speed_given = cmd->count("--speed-kmh") > 0;
+    runSim(*opts);
+  });
 }
 
 }  // namespace lanegeo::cli

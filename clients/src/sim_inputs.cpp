@@ -3,7 +3,10 @@
 #include <stdexcept>
 
 #include "lanegeo/io/map_loader.hpp"
+#include "lanegeo/sim/detection_model.hpp"
 #include "lanegeo/sim/drive_simulator.hpp"
+#include "lanegeo/sim/map_digitising.hpp"
+#include "lanegeo/sim/noise_profiles.hpp"
 #include "lanegeo/sim/scenarios.hpp"
 
 namespace lanegeo::cli {
@@ -34,14 +37,17 @@ void addMapDriveOptions(CLI::App& cmd, MapDriveOptions& o) {
          "--origin", [&o](const std::string& s) { o.origin = parseOrigin(s); },
          "UTM origin LAT,LON of the map (default 49.0,8.4)")
       ->needs("--map");
-  cmd.add_option("--km", o.length_km, "Length of the drive over --map (km)")
-      ->check(CLI::PositiveNumber)
-      ->needs("--map");
+  cmd.add_option("--km", o.length_km, "Length of the drive (km; a scenario: a cut of it)")
+      ->check(CLI::PositiveNumber);
   cmd.add_option("--dashes", o.dashes, "Dash pattern of dashed markings on --map")
       ->check(CLI::IsMember({"urban", "motorway"}))
       ->needs("--map");
-  cmd.add_option("--speed-kmh", o.speed_limit_kmh, "Speed limit on every lane of --map")
-      ->check(CLI::PositiveNumber)
+  cmd.add_option("--speed-kmh", o.speed_limit_kmh,
+                 "Speed limit on every lane of --map (a scenario: the cap on its lanes)")
+      ->check(CLI::PositiveNumber);
+  cmd.add_flag("--aerial", o.aerial,
+               "Map of the drive as annotated on aerial imagery: every dash its own marking, "
+               "ends digitised with 0.1 m noise (default: the map as loaded)")
       ->needs("--map");
 }
 
@@ -54,7 +60,12 @@ sim::SimulatedDrive simulateOverMap(const MapDriveOptions& o, std::uint64_t seed
   drive.dash_patterns.fallback = (o.dashes == "motorway") ? sim::kMotorwayDashes
                                                           : sim::kUrbanDashes;
   drive.speed.default_speed_limit_mps = o.speed_limit_kmh / 3.6;
+  drive.noise = sim::noiseProfile(o.noise);
   sim::SimulatedDrive out = sim::simulateDrive(map, drive, seed);
+  if (o.aerial) {  // the same seed: the dashes the detections show
+    const sim::DetectionSimulator detector(out.map, drive.dash_patterns, drive.noise.detections, seed);
+    out.map = sim::withDigitisedEnds(detector.mapWithPaintedDashes(), sim::kAerialEndNoiseSigmaM, seed);
+  }
   for (const auto& w : map.warnings) out.warnings.push_back("map: " + w);
   return out;
 }
@@ -76,10 +87,23 @@ std::optional<ScenarioSpec> parseScenarioSpec(const std::string& spec) {
   return out;
 }
 
-std::string scenarioList() {
+std::string scenarioList() { return sim::scenarioNameSyntax(); }
+
+std::string noiseProfileList() {
   std::string s;
-  for (const auto& n : sim::scenarioNames()) s += (s.empty() ? "" : ", ") + n;
+  for (const auto& n : sim::noiseProfileNames()) s += (s.empty() ? "" : ", ") + n;
   return s;
+}
+
+std::string withNoiseProfile(const std::string& scenario, const std::string& noise) {
+  if (noise == "default") return scenario;
+  const auto plus = scenario.find('+');
+  if (plus != std::string::npos) {
+    if (scenario.substr(plus + 1) == noise) return scenario;
+    throw std::invalid_argument("'" + scenario + "' already names a noise profile; --noise " +
+                                noise + " contradicts it");
+  }
+  return scenario + "+" + noise;
 }
 
 }  // namespace lanegeo::cli

@@ -4,6 +4,8 @@ find_package(Threads REQUIRED)
 add_library(lanegeo_eval
   src/pose_interpolation.cpp
   src/trajectory_errors.cpp
+  src/covariance_consistency.cpp
+  src/parallel_for.cpp
   src/results_table.cpp
   src/trajectory_svg.cpp
   src/rpe_entropy_svg.cpp

@@ -13,6 +13,9 @@ add_library(lanegeo_sim
   src/odometry_model.cpp
   src/detection_model.cpp
   src/false_positives.cpp
+  src/detector_envelope.cpp
+  src/noise_profiles.cpp
+  src/map_digitising.cpp
   src/drive_simulator.cpp
   src/scenarios.cpp
 )

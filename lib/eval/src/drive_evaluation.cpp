@@ -1,11 +1,9 @@
 #include "lanegeo/eval/drive_evaluation.hpp"
 
-#include <algorithm>
-#include <atomic>
 #include <chrono>
-#include <exception>
 #include <stdexcept>
-#include <thread>
+
+#include "lanegeo/eval/parallel_for.hpp"
 
 namespace lanegeo::eval {
 
@@ -32,30 +30,15 @@ DriveEvaluation evaluateDrive(const DriveInput& drive, const std::vector<std::st
   out.odometry_errors = evaluateTrajectory(*drive.odometry, *drive.groundtruth, config.matching);
   out.methods.resize(methods.size());
 
-  // Workers take the next method index; each result lands in its own slot, so the output
-  // is the same for any number of threads.
-  std::atomic<std::size_t> next{0};
-  std::vector<std::exception_ptr> failures(methods.size());
-  const auto worker = [&] {
-    for (std::size_t i = next++; i < methods.size(); i = next++) {
-      try {
-        MethodEvaluation& m = out.methods[i];
-        m.method = methods[i];
-        const FrameStep step = make_step(methods[i]);
-        m.run = runOffline(*drive.odometry, drive.open_frames(), step, config.run);
-        m.errors = evaluateTrajectory(m.run.estimate, *drive.groundtruth, config.matching);
-      } catch (...) {
-        failures[i] = std::current_exception();
-      }
-    }
-  };
-  const std::size_t threads = std::clamp<std::size_t>(config.threads, 1, std::max<std::size_t>(methods.size(), 1));
-  std::vector<std::thread> pool;
-  for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(worker);
-  worker();
-  for (auto& t : pool) t.join();
-  for (const auto& f : failures)
-    if (f) std::rethrow_exception(f);
+  // Each result lands in its own slot, so the output is the same for any number of threads.
+  parallelFor(methods.size(), config.threads, [&](std::size_t i) {
+    MethodEvaluation& m = out.methods[i];
+    m.method = methods[i];
+    const FrameStep step = make_step(methods[i]);
+    m.run = runOffline(*drive.odometry, drive.open_frames(), step, config.run);
+    m.errors = evaluateTrajectory(m.run.estimate, m.run.estimate_covariance,
+                                  *drive.groundtruth, config.matching);
+  });
   out.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;
 }

@@ -21,7 +21,8 @@ void field(std::ostream& out, double v, const char* format) {
 void writeFramesCsvHeader(std::ostream& out) {
   out << "stamp,has_pose,x_m,y_m,yaw_rad,pseudo_entropy,search_x_m,search_y_m,"
          "search_yaw_rad,detections,detection_points,associations,correction_x_m,"
-         "correction_y_m,correction_yaw_rad,state,processing_time_ms\n";
+         "correction_y_m,correction_yaw_rad,state,processing_time_ms,cov_xx,cov_xy,cov_yy,"
+         "cov_yawyaw\n";
 }
 
 void writeFramesCsvLine(std::ostream& out, const FrameRecord& r) {
@@ -49,6 +50,11 @@ void writeFramesCsvLine(std::ostream& out, const FrameRecord& r) {
   // The state is a bare identifier; quote it anyway should it ever hold a comma.
   out << ",\"" << r.state << "\",";
   field(out, r.processing_time_ms, "%.3f");
+  // Covariances span 1e-6 to 1e2: significant digits, not decimals.
+  for (const double v : {r.covariance(0, 0), r.covariance(0, 1), r.covariance(1, 1), r.covariance(2, 2)}) {
+    out << ',';
+    field(out, v, "%.9g");
+  }
   out << '\n';
 }
 

@@ -30,6 +30,7 @@ FrameRecord toFrameRecord(const core::Estimate& e) {
   r.stamp = e.stamp;
   r.has_pose = e.pose_valid && e.frame_used;
   r.pose = e.pose;
+  r.covariance = e.covariance;  // the matrix ServiceNode::publishPose sends (dds::toPoseMsg)
   r.pseudo_entropy = e.pseudo_entropy_per_m;
   r.search_area = {e.search_area.x_m, e.search_area.y_m, e.search_area.yaw_rad};
   r.detection_points = e.counts.detection_points;

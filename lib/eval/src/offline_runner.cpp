@@ -52,7 +52,10 @@ OfflineRunResult runOffline(const std::vector<core::StampedPose>& odometry,
         std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
     record.stamp = frame.stamp;
     // 3. Collect.
-    if (record.has_pose) out.estimate.push_back({record.stamp, record.pose});
+    if (record.has_pose) {
+      out.estimate.push_back({record.stamp, record.pose});
+      out.estimate_covariance.push_back(record.covariance);
+    }
     out.frames.push_back(std::move(record));
     if (progress) progress(out.frames_read);
   }

@@ -25,6 +25,24 @@ std::string cellCoverage(const MethodSummary* m) {
   return m ? fixed(100.0 * m->coverage, 1) + " %" : "-";
 }
 std::string cellTime(const MethodSummary* m) { return m ? fixed(m->run_time_s, 2) : "-"; }
+std::string cellLatLon(const MethodSummary* m) {
+  return m ? fixed(m->lateral_rmse_m, 3) + " / " + fixed(m->longitudinal_rmse_m, 3) : "-";
+}
+std::string cellExcursion(const MethodSummary* m) {
+  return m ? fixed(m->longest_lateral_excursion_s, 1) : "-";
+}
+std::string cellConsistency(const MethodSummary* m) {
+  if (!m) return "-";
+  if (!std::isfinite(m->ellipse95_share)) return "n/a";
+  const std::string nees = std::isinf(m->nees_mean) ? "inf" : fixed(m->nees_mean, 2);
+  return nees + " / " + fixed(100.0 * m->ellipse95_share, 1) + " %";
+}
+
+constexpr const char* kLatLonTitle =
+    "Lateral / longitudinal RMSE (m): error across / along the ground-truth heading";
+constexpr const char* kExcursionTitle = "Longest stretch with lateral error > 0.5 m (s)";
+constexpr const char* kConsistencyTitle =
+    "Covariance: mean NEES of the 2-D position (2 if consistent) / frames inside the 95 % ellipse";
 
 using CellFn = std::string (*)(const MethodSummary*);
 
@@ -97,6 +115,11 @@ MethodSummary summarize(const std::string& method, const TrajectoryErrors& error
   m.ate_rmse_m = errors.ate_rmse_m;
   m.rpe_translation_mean_m = errors.rpe_translation_mean_m;
   m.rpe_rotation_mean_deg = errors.rpe_rotation_mean_deg;
+  m.lateral_rmse_m = errors.lateral_rmse_m;
+  m.longitudinal_rmse_m = errors.longitudinal_rmse_m;
+  m.longest_lateral_excursion_s = errors.longest_lateral_excursion_s;
+  m.nees_mean = errors.nees_mean;
+  m.ellipse95_share = errors.ellipse95_share;
   m.coverage = errors.coverage;
   m.matched_frames = errors.matched_frames;
   m.groundtruth_frames = errors.groundtruth_frames;
@@ -124,6 +147,12 @@ std::string renderConsole(const ResultsTable& t) {
     os << "  " << left << "   |   " << rpe[r] << "\n";
   }
   os << "\n";
+  appendBlock(os, kLatLonTitle, makeGrid(t, cellLatLon));
+  os << "\n";
+  appendBlock(os, kExcursionTitle, makeGrid(t, cellExcursion));
+  os << "\n";
+  appendBlock(os, kConsistencyTitle, makeGrid(t, cellConsistency));
+  os << "\n";
   appendBlock(os, "Coverage (estimated frames matched / ground-truth frames)",
               makeGrid(t, cellCoverage));
   os << "\n";
@@ -137,6 +166,9 @@ std::string renderMarkdown(const ResultsTable& t) {
                  makeGrid(t, cellAte));
   appendMarkdown(os, "RPE between consecutive frames: translation (m) / rotation (deg)",
                  makeGrid(t, cellRpe));
+  appendMarkdown(os, kLatLonTitle, makeGrid(t, cellLatLon));
+  appendMarkdown(os, kExcursionTitle, makeGrid(t, cellExcursion));
+  appendMarkdown(os, kConsistencyTitle, makeGrid(t, cellConsistency));
   appendMarkdown(os, "Coverage: estimated frames matched / ground-truth frames",
                  makeGrid(t, cellCoverage));
   appendMarkdown(os, "Run time (s)", makeGrid(t, cellTime));
@@ -158,6 +190,11 @@ std::string renderJson(const ResultsTable& t) {
           {"ate_rmse_m", number(m.ate_rmse_m)},
           {"rpe_translation_mean_m", number(m.rpe_translation_mean_m)},
           {"rpe_rotation_mean_deg", number(m.rpe_rotation_mean_deg)},
+          {"lateral_rmse_m", number(m.lateral_rmse_m)},
+          {"longitudinal_rmse_m", number(m.longitudinal_rmse_m)},
+          {"longest_lateral_excursion_s", number(m.longest_lateral_excursion_s)},
+          {"nees_mean", number(m.nees_mean)},
+          {"ellipse95_share", number(m.ellipse95_share)},
           {"coverage", number(m.coverage)},
           {"matched_frames", m.matched_frames},
           {"groundtruth_frames", m.groundtruth_frames},

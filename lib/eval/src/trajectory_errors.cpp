@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "lanegeo/eval/covariance_consistency.hpp"
+
 namespace lanegeo::eval {
 namespace {
 
@@ -45,11 +47,48 @@ std::size_t nearestWithin(const std::vector<core::StampedPose>& gt, double stamp
   return best;
 }
 
-}  // namespace
+/// The longest run of consecutive matched frames with |lateral| above the threshold, in s
+/// (see the header for where a stretch starts and ends).
+double longestLateralExcursion(const std::vector<FrameError>& frames, double threshold_m) {
+  double longest = 0.0;
+  std::size_t start = frames.size();  // first frame of the open stretch; size(): none
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    const bool outside = std::abs(frames[i].lateral_error_m) > threshold_m;
+    if (outside && start == frames.size()) start = i;
+    if (!outside && start != frames.size()) {
+      longest = std::max(longest, frames[i].stamp - frames[start].stamp);
+      start = frames.size();
+    }
+  }
+  if (start != frames.size()) longest = std::max(longest, frames.back().stamp - frames[start].stamp);
+  return longest;
+}
 
-TrajectoryErrors evaluateTrajectory(const std::vector<core::StampedPose>& estimate,
-                                    const std::vector<core::StampedPose>& groundtruth,
-                                    const MatchConfig& config) {
+/// Lateral / longitudinal RMSE, the longest excursion and the covariance consistency.
+void summarizeDecomposition(TrajectoryErrors& out, const MatchConfig& config, bool with_covariance) {
+  double lat2 = 0.0, lon2 = 0.0, nees_sum = 0.0;
+  std::size_t inside = 0;
+  for (const FrameError& f : out.frames) {
+    lat2 += f.lateral_error_m * f.lateral_error_m;
+    lon2 += f.longitudinal_error_m * f.longitudinal_error_m;
+    nees_sum += f.nees;
+    if (insideEllipse95(f.nees)) ++inside;
+  }
+  out.longest_lateral_excursion_s = longestLateralExcursion(out.frames, config.lateral_excursion_threshold_m);
+  if (out.frames.empty()) return;
+  const auto n = static_cast<double>(out.frames.size());
+  out.lateral_rmse_m = std::sqrt(lat2 / n);
+  out.longitudinal_rmse_m = std::sqrt(lon2 / n);
+  if (with_covariance) {
+    out.nees_mean = nees_sum / n;
+    out.ellipse95_share = static_cast<double>(inside) / n;
+  }
+}
+
+TrajectoryErrors evaluate(const std::vector<core::StampedPose>& estimate,
+                          const std::vector<Eigen::Matrix3d>* covariances,
+                          const std::vector<core::StampedPose>& groundtruth,
+                          const MatchConfig& config) {
   checkTrajectory(estimate, "estimate");
   checkTrajectory(groundtruth, "ground truth");
   TrajectoryErrors out;
@@ -73,6 +112,11 @@ TrajectoryErrors evaluateTrajectory(const std::vector<core::StampedPose>& estima
     const core::Pose2& p = estimate[e].pose;
     const core::Pose2& q = groundtruth[g].pose;
     f.position_error_m = std::hypot(p.x - q.x, p.y - q.y);
+    const Eigen::Vector2d error(p.x - q.x, p.y - q.y);
+    const Eigen::Vector2d along(std::cos(q.yaw), std::sin(q.yaw));
+    f.longitudinal_error_m = error.dot(along);
+    f.lateral_error_m = along.x() * error.y() - along.y() * error.x();  // e·(−sin, cos)
+    if (covariances) f.nees = positionNees(error, (*covariances)[e].topLeftCorner<2, 2>());
     squared_sum += f.position_error_m * f.position_error_m;
     max_error = std::max(max_error, f.position_error_m);
     // 3. RPE term when the previous estimate frame was matched too.
@@ -105,7 +149,26 @@ TrajectoryErrors evaluateTrajectory(const std::vector<core::StampedPose>& estima
     out.coverage = static_cast<double>(out.matched_frames) /
                    static_cast<double>(out.groundtruth_frames);
   }
+  summarizeDecomposition(out, config, covariances != nullptr);
   return out;
+}
+
+}  // namespace
+
+TrajectoryErrors evaluateTrajectory(const std::vector<core::StampedPose>& estimate,
+                                    const std::vector<core::StampedPose>& groundtruth,
+                                    const MatchConfig& config) {
+  return evaluate(estimate, nullptr, groundtruth, config);
+}
+
+TrajectoryErrors evaluateTrajectory(const std::vector<core::StampedPose>& estimate,
+                                    const std::vector<Eigen::Matrix3d>& covariances,
+                                    const std::vector<core::StampedPose>& groundtruth,
+                                    const MatchConfig& config) {
+  if (covariances.size() != estimate.size())
+    throw std::invalid_argument("evaluateTrajectory: " + std::to_string(covariances.size()) +
+                                " covariances for " + std::to_string(estimate.size()) + " poses");
+  return evaluate(estimate, &covariances, groundtruth, config);
 }
 
 }  // namespace lanegeo::eval

@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "detector_envelope.hpp"
 #include "false_positives.hpp"
 #include "polyline_ops.hpp"
 
@@ -40,6 +41,16 @@ void validate(const DetectionNoiseConfig& c) {
           "false_positive_min_length_m", "> 0 and <= false_positive_max_length_m");
   require(prob(c.empty_frame_probability), "empty_frame_probability", "in [0, 1]");
   require(prob(c.confidence_min), "confidence_min", "in [0, 1]");
+  require(c.marking_drop_mean_run_frames >= 1.0 && c.marking_drop_mean_run_frames <= 1e6,
+          "marking_drop_mean_run_frames", "in [1, 1e6]");
+  require(c.marking_drop_mean_run_frames <= 1.0 || c.marking_drop_probability < 1.0,
+          "marking_drop_probability", "< 1 with persistent dropouts");
+  require(prob(c.empty_frame_probability_max), "empty_frame_probability_max", "in [0, 1]");
+  require(prob(c.label_unknown_probability) && prob(c.label_wrong_probability) &&
+              c.label_unknown_probability + c.label_wrong_probability <= 1.0,
+          "label_unknown_probability", "in [0, 1], and with label_wrong_probability <= 1");
+  require(c.double_line_merge_distance_m >= 0.0 && c.double_line_merge_distance_m <= 5.0,
+          "double_line_merge_distance_m", "in [0, 5]");
 }
 
 // Liang-Barsky: the parameter range [t0, t1] of segment a->b inside the box; false if none.
@@ -64,10 +75,15 @@ bool clipToBox(const Vec2& a, const Vec2& b, const DetectionNoiseConfig& c, doub
 
 DetectionSimulator::DetectionSimulator(const io::MapData& map, const DashPatternTable& dashes,
                                        const DetectionNoiseConfig& config, std::uint64_t seed)
-    : map_(map), config_(config) {
+    : map_(map), config_(config), empty_probability_(config.empty_frame_probability) {
   validate(config);
+  if (config.empty_frame_probability_max > config.empty_frame_probability) {
+    Rng envelope_rng = makeRng(seed, RngStream::Envelope);
+    empty_probability_ = envelope_rng.uniform(config.empty_frame_probability, config.empty_frame_probability_max);
+  }
   Rng phase_rng = makeRng(seed, RngStream::DashPhase);
   const std::size_t n = map.markings.size();
+  dropout_.assign(n, DropoutState::Unseen);
   cum_.resize(n);
   pattern_.resize(n);
   phase_m_.assign(n, 0.0);
@@ -197,7 +213,7 @@ core::Polyline2 DetectionSimulator::sample(std::size_t marking, double s0, doubl
 io::DetectionFrame DetectionSimulator::detect(double stamp, const core::Pose2& true_pose, Rng& rng) const {
   io::DetectionFrame frame;
   frame.stamp = stamp;
-  if (rng.bernoulli(config_.empty_frame_probability)) return frame;  // nothing reported at all
+  if (rng.bernoulli(empty_probability_)) return frame;  // nothing reported at all
   const std::vector<VisiblePiece> pieces = visiblePieces(true_pose);
   std::vector<core::Polyline2> clean;  // noise-free real detections (for parallel false positives)
   std::vector<core::MarkingType> clean_type;
@@ -206,7 +222,7 @@ io::DetectionFrame DetectionSimulator::detect(double stamp, const core::Pose2& t
     while (b < pieces.size() && pieces[b].marking_index == pieces[a].marking_index) ++b;
     const std::size_t m = pieces[a].marking_index;
     // 1. Whole marking missed; 2. one occlusion gap somewhere along its visible stretch.
-    const bool dropped = rng.bernoulli(config_.marking_drop_probability);
+    const bool dropped = missedThisFrame(dropout_[m], config_, rng);
     double gap0 = 0.0, gap1 = -1.0;
     if (rng.bernoulli(config_.occlusion_probability)) {
       const double centre = rng.uniform(pieces[a].s_begin_m, pieces[b - 1].s_end_m);
@@ -227,7 +243,9 @@ io::DetectionFrame DetectionSimulator::detect(double stamp, const core::Pose2& t
     }
     a = b;
   }
-  // 3. Point noise; 4. false positives; 5. shuffle (no order gives the false ones away).
+  // 3. A double line seen as one; 4. point noise and label errors; 5. false positives;
+  // 6. shuffle (no order gives the false ones away).
+  mergeDoubleLines(clean, clean_type, config_.double_line_merge_distance_m);
   for (std::size_t k = 0; k < clean.size(); ++k) {
     core::DetectedMarking d;
     d.type = clean_type[k];
@@ -236,6 +254,7 @@ io::DetectionFrame DetectionSimulator::detect(double stamp, const core::Pose2& t
     for (auto& p : d.points) p += Vec2(rng.normal(config_.point_noise_sigma_m), rng.normal(config_.point_noise_sigma_m));
     frame.markings.push_back(std::move(d));
   }
+  applyLabelErrors(frame.markings, config_, rng);
   appendFalsePositives(clean, config_, rng, frame.markings);
   for (std::size_t k = frame.markings.size(); k > 1; --k) std::swap(frame.markings[k - 1], frame.markings[rng.index(k)]);
   return frame;

@@ -25,3 +25,25 @@ set_tests_properties(offline_regression_scenarios PROPERTIES
 set_tests_properties(offline_regression_real_maps PROPERTIES
   LABELS "integration;slow;targets" TIMEOUT 900
   ENVIRONMENT "${offline_regression_test_TEST_ENVIRONMENT}")
+
+# Multi-seed regression of issue 10: the full method on the envelope noise, both map styles,
+# seeds 1-10 (tests/integration/offline/test_multi_seed_regression.cpp). Median and
+# every-seed checks; what today's method meets is in `make test` (multi_seed_regression),
+# the rest under label `targets` (multi_seed_regression_targets). The split is by gtest
+# filter; both entries simulate and run the drives they need (2 threads).
+lanegeo_add_gtest(NAME multi_seed_regression_test
+  SOURCES test_multi_seed_regression.cpp multi_seed_runs.cpp
+  LIBS lanegeo_eval lanegeo_sim lanegeo_io
+  LABELS integration slow
+  BUILD_ONLY)
+include(multi_seed_split.cmake)
+add_test(NAME multi_seed_regression COMMAND multi_seed_regression_test
+  --gtest_filter=${multi_seed_met})
+add_test(NAME multi_seed_regression_targets COMMAND multi_seed_regression_test
+  --gtest_filter=${multi_seed_unmet})
+set_tests_properties(multi_seed_regression PROPERTIES
+  LABELS "integration;slow" TIMEOUT 1200
+  ENVIRONMENT "${multi_seed_regression_test_TEST_ENVIRONMENT}")
+set_tests_properties(multi_seed_regression_targets PROPERTIES
+  LABELS "integration;slow;targets" TIMEOUT 1800
+  ENVIRONMENT "${multi_seed_regression_test_TEST_ENVIRONMENT}")

@@ -5,5 +5,7 @@ lanegeo_add_gtest(NAME eval_unit_tests
     test_results_table.cpp
     test_svg.cpp
     test_offline_runner.cpp
-  LIBS lanegeo_eval pugixml nlohmann_json::nlohmann_json
+    test_frame_covariance.cpp
+    test_trajectory_consistency.cpp
+  LIBS lanegeo_eval lanegeo_sim pugixml nlohmann_json::nlohmann_json
   LABELS unit)

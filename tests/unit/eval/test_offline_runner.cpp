@@ -119,14 +119,26 @@ TEST(FrameLog, WritesOneCsvLinePerFrameUnderTheHeader) {
   r.correction = {0.1, -0.2, 0.01};
   r.state = "tracking";
   r.processing_time_ms = 1.25;
+  r.covariance << 0.0025, -0.0004, 1e-5,  //
+      -0.0004, 0.09, 2e-5,                //
+      1e-5, 2e-5, 3.0461741978670857e-06;  // yaw: (0.1 deg)²
   std::ostringstream os;
   writeFramesCsv(os, {r});
   const std::string text = os.str();
   const std::string header = text.substr(0, text.find('\n'));
-  EXPECT_EQ(std::count(header.begin(), header.end(), ','), 16);
+  EXPECT_EQ(std::count(header.begin(), header.end(), ','), 20);
+  EXPECT_NE(header.find(",cov_xx,cov_xy,cov_yy,cov_yawyaw"), std::string::npos);
   EXPECT_EQ(text.substr(text.find('\n') + 1),
             "12.500000,1,1.0000,2.0000,0.500000,-0.250000,5.0000,5.0000,0.200000,3,40,38,"
-            "0.1000,-0.2000,0.010000,\"tracking\",1.250\n");
+            "0.1000,-0.2000,0.010000,\"tracking\",1.250,0.0025,-0.0004,0.09,3.0461742e-06\n");
+}
+
+TEST(FrameLog, CovarianceColumnsAreNanWithoutACovariance) {
+  FrameRecord r;  // a step that reports no covariance
+  std::ostringstream os;
+  writeFramesCsvLine(os, r);
+  const std::string line = os.str();
+  EXPECT_EQ(line.substr(line.size() - 16), "nan,nan,nan,nan\n");
 }
 
 }  // namespace

@@ -23,12 +23,20 @@ ResultsTable sampleTable() {
   odo.coverage = 1.0;
   odo.matched_frames = 100;
   odo.groundtruth_frames = 100;
+  odo.lateral_rmse_m = 1.9;
+  odo.longitudinal_rmse_m = 1.8;
+  odo.longest_lateral_excursion_s = 10.0;
   MethodSummary st = odo;
   st.method = "self_tuning_cov";
   st.ate_rmse_m = 0.0704;
   st.coverage = 0.95;
   st.matched_frames = 95;
   st.run_time_s = 1.5;
+  st.lateral_rmse_m = 0.0312;
+  st.longitudinal_rmse_m = 0.0626;
+  st.longest_lateral_excursion_s = 0.0;
+  st.nees_mean = 2.125;
+  st.ellipse95_share = 0.947;
   row.methods = {st, odo};  // order of the columns comes from t.columns, not from here
   t.rows.push_back(row);
   return t;
@@ -42,7 +50,17 @@ TEST(ResultsTable, SummarizeCopiesTheFigures) {
   e.coverage = 0.75;
   e.matched_frames = 3;
   e.groundtruth_frames = 4;
+  e.lateral_rmse_m = 0.5;
+  e.longitudinal_rmse_m = 1.25;
+  e.longest_lateral_excursion_s = 3.5;
+  e.nees_mean = 2.5;
+  e.ellipse95_share = 0.875;
   const auto m = summarize("dcs", e, 2.0);
+  EXPECT_DOUBLE_EQ(m.lateral_rmse_m, 0.5);
+  EXPECT_DOUBLE_EQ(m.longitudinal_rmse_m, 1.25);
+  EXPECT_DOUBLE_EQ(m.longest_lateral_excursion_s, 3.5);
+  EXPECT_DOUBLE_EQ(m.nees_mean, 2.5);
+  EXPECT_DOUBLE_EQ(m.ellipse95_share, 0.875);
   EXPECT_EQ(m.method, "dcs");
   EXPECT_DOUBLE_EQ(m.ate_rmse_m, 1.5);
   EXPECT_DOUBLE_EQ(m.coverage, 0.75);
@@ -57,6 +75,10 @@ TEST(ResultsTable, MarkdownHasTheFourTablesInColumnOrder) {
   EXPECT_NE(md.find("| town-rural | 0.041 / 0.070 | 0.041 / 0.070 | - |"), std::string::npos);
   EXPECT_NE(md.find("| town-rural | 100.0 % | 95.0 % | - |"), std::string::npos);
   EXPECT_NE(md.find("| town-rural | n/a | 1.50 | - |"), std::string::npos);
+  EXPECT_NE(md.find("| town-rural | 1.900 / 1.800 | 0.031 / 0.063 | - |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| town-rural | 10.0 | 0.0 | - |"), std::string::npos) << md;
+  // The odometry has no covariance: n/a, not a number.
+  EXPECT_NE(md.find("| town-rural | n/a | 2.12 / 94.7 % | - |"), std::string::npos) << md;
 }
 
 TEST(ResultsTable, ConsolePutsAteAndRpeSideBySide) {
@@ -81,6 +103,12 @@ TEST(ResultsTable, JsonCarriesEveryCellAndNullForUnmeasured) {
   EXPECT_DOUBLE_EQ(d["methods"]["self_tuning_cov"]["ate_rmse_m"].get<double>(), 0.0704);
   EXPECT_DOUBLE_EQ(d["methods"]["self_tuning_cov"]["coverage"].get<double>(), 0.95);
   EXPECT_TRUE(d["methods"]["odometry"]["run_time_s"].is_null());
+  EXPECT_DOUBLE_EQ(d["methods"]["self_tuning_cov"]["lateral_rmse_m"].get<double>(), 0.0312);
+  EXPECT_DOUBLE_EQ(d["methods"]["self_tuning_cov"]["longitudinal_rmse_m"].get<double>(), 0.0626);
+  EXPECT_DOUBLE_EQ(d["methods"]["self_tuning_cov"]["longest_lateral_excursion_s"].get<double>(), 0.0);
+  EXPECT_DOUBLE_EQ(d["methods"]["self_tuning_cov"]["nees_mean"].get<double>(), 2.125);
+  EXPECT_DOUBLE_EQ(d["methods"]["self_tuning_cov"]["ellipse95_share"].get<double>(), 0.947);
+  EXPECT_TRUE(d["methods"]["odometry"]["nees_mean"].is_null());
   EXPECT_FALSE(d["methods"].contains("nn"));
 }
 

@@ -3,28 +3,14 @@
 
 #include <cmath>
 
+#include "detection_test_maps.hpp"
 #include "lanegeo/sim/detection_model.hpp"
 
 namespace lanegeo::sim {
 namespace {
 
-// A solid line at y = +1.75 and a dashed one (3 m / 6 m) at y = -1.75, x from -100 to 1000.
-io::MapData twoLines() {
-  io::MapData m;
-  m.markings.push_back({11, core::MarkingType::Solid, {{-100.0, 1.75}, {1000.0, 1.75}}});
-  m.markings.push_back({12, core::MarkingType::Dashed, {{-100.0, -1.75}, {450.0, -1.75}, {1000.0, -1.75}}});
-  return m;
-}
-
-DetectionNoiseConfig noiseFree() {
-  DetectionNoiseConfig c;
-  c.point_noise_sigma_m = 0.0;
-  c.marking_drop_probability = 0.0;
-  c.occlusion_probability = 0.0;
-  c.false_positives_max_per_frame = 0;
-  c.empty_frame_probability = 0.0;
-  return c;
-}
+using test_maps::noiseFree;
+using test_maps::twoLines;
 
 TEST(Detections, SolidLineIsCutToTheVisibleBoxAndSampledEveryMetre) {
   const io::MapData map = twoLines();

@@ -2,7 +2,11 @@
 // debugging. Columns (header line first):
 //   stamp, has_pose, x_m, y_m, yaw_rad, pseudo_entropy, search_x_m, search_y_m,
 //   search_yaw_rad, detections, detection_points, associations, correction_x_m,
-//   correction_y_m, correction_yaw_rad, state, processing_time_ms
+//   correction_y_m, correction_yaw_rad, state, processing_time_ms, cov_xx, cov_xy,
+//   cov_yy, cov_yawyaw
+// cov_*: the pose covariance (FrameRecord::covariance = core::Estimate::covariance, the
+// matrix the service publishes on georeferenced_pose), world frame: cov_xx, cov_xy,
+// cov_yy in m², cov_yawyaw in rad²; "nan" when the method gave none.
 #pragma once
 
 #include <ostream>

@@ -6,6 +6,7 @@
 // core::Localizer).
 #pragma once
 
+#include <Eigen/Core>
 #include <cstddef>
 #include <functional>
 #include <limits>
@@ -24,6 +25,9 @@ struct FrameRecord {
   double stamp = 0.0;                 // s
   bool has_pose = false;              // false: the method gave no estimate for this frame
   core::Pose2 pose;                   // estimate x_i, world frame
+  // Covariance of (x, y, yaw) of the pose, world frame, m² / rad²: Estimate::covariance,
+  // the matrix the service publishes. NaN when the step gives none.
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Constant(std::numeric_limits<double>::quiet_NaN());
   double pseudo_entropy = std::numeric_limits<double>::quiet_NaN();  // S_i (Eq. 7)
   core::Pose2 search_area;            // Φ_i: x (m), y (m), yaw (rad) half-widths (Eq. 8)
   std::size_t detections = 0;         // detected polylines in the frame
@@ -46,6 +50,7 @@ struct OfflineRunConfig {
 
 struct OfflineRunResult {
   std::vector<core::StampedPose> estimate;  // frames with has_pose, in order
+  std::vector<Eigen::Matrix3d> estimate_covariance;  // FrameRecord::covariance of each
   std::vector<FrameRecord> frames;          // every frame handed to the step
   std::size_t frames_read = 0;
   std::size_t frames_without_prior = 0;     // skipped: no odometry at their stamp

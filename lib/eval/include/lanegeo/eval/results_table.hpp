@@ -1,6 +1,8 @@
 // The paper's two result tables (Table II: ATE; Table III: RPE translation / rotation),
 // rows = datasets, columns = Odometry + the method presets, plus the coverage and run time
-// of every cell so that a method that skipped frames cannot hide it.
+// of every cell so that a method that skipped frames cannot hide it; then the error split
+// into lateral / longitudinal RMSE, the longest stretch with lateral error > 0.5 m, and the
+// covariance consistency (mean NEES, 95 % ellipse share; see trajectory_errors.hpp).
 #pragma once
 
 #include <cstddef>
@@ -18,6 +20,11 @@ struct MethodSummary {
   double ate_rmse_m = std::numeric_limits<double>::quiet_NaN();
   double rpe_translation_mean_m = std::numeric_limits<double>::quiet_NaN();
   double rpe_rotation_mean_deg = std::numeric_limits<double>::quiet_NaN();
+  double lateral_rmse_m = std::numeric_limits<double>::quiet_NaN();
+  double longitudinal_rmse_m = std::numeric_limits<double>::quiet_NaN();
+  double longest_lateral_excursion_s = std::numeric_limits<double>::quiet_NaN();
+  double nees_mean = std::numeric_limits<double>::quiet_NaN();        // NaN: no covariance
+  double ellipse95_share = std::numeric_limits<double>::quiet_NaN();  //   (e.g. odometry)
   double coverage = 0.0;  // matched / ground-truth frames
   std::size_t matched_frames = 0;
   std::size_t groundtruth_frames = 0;
@@ -42,13 +49,16 @@ struct ResultsTable {
   const MethodSummary* find(const DatasetRow& row, const std::string& column) const;
 };
 
-/// Console text: the ATE table and the RPE table side by side, then coverage and run time.
+/// Console text: the ATE table and the RPE table side by side, then lateral / longitudinal
+/// RMSE, the longest lateral excursion, NEES / 95 % ellipse share, coverage and run time.
 std::string renderConsole(const ResultsTable& table);
-/// Markdown: ATE, RPE (translation / rotation), coverage and run-time tables.
+/// Markdown: the same tables.
 std::string renderMarkdown(const ResultsTable& table);
 /// JSON: {"columns": [...], "datasets": [{"name", "length_km", "frames",
 /// "methods": {name: {ate_rmse_m, rpe_translation_mean_m, rpe_rotation_mean_deg,
-/// coverage, matched_frames, groundtruth_frames, run_time_s}}}]}; NaN becomes null.
+/// lateral_rmse_m, longitudinal_rmse_m, longest_lateral_excursion_s, nees_mean,
+/// ellipse95_share, coverage, matched_frames, groundtruth_frames, run_time_s}}}]};
+/// NaN (and an infinite NEES) becomes null.
 std::string renderJson(const ResultsTable& table);
 
 /// Length (m) of the path through the trajectory's positions.

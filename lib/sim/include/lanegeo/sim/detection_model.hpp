@@ -16,6 +16,8 @@
 
 namespace lanegeo::sim {
 
+enum class DropoutState : std::uint8_t;  // detector_envelope.hpp
+
 /// A painted stretch of one map marking, by arc length along its polyline.
 struct VisiblePiece {
   std::size_t marking_index = 0;  // into map.markings
@@ -35,8 +37,13 @@ class DetectionSimulator {
   /// ordered by marking index then arc length.
   std::vector<VisiblePiece> visiblePieces(const core::Pose2& true_pose) const;
 
-  /// One frame of detections (vehicle frame), with all the noise of the config.
+  /// One frame of detections (vehicle frame), with all the noise of the config. With
+  /// persistent dropouts (marking_drop_mean_run_frames > 1) every call advances the
+  /// per-marking dropout chains: call it once per frame, in time order, from one thread.
   io::DetectionFrame detect(double stamp, const core::Pose2& true_pose, Rng& rng) const;
+
+  /// The drive's empty-frame probability (drawn once when the config gives a range).
+  double emptyFrameProbability() const { return empty_probability_; }
 
   double dashPhase(std::size_t marking_index) const { return phase_m_[marking_index]; }
 
@@ -58,6 +65,8 @@ class DetectionSimulator {
   std::vector<std::vector<double>> cum_;  // per marking: arc lengths of its points
   std::vector<DashPattern> pattern_;      // per marking (dashed ones)
   std::vector<double> phase_m_;           // per marking
+  double empty_probability_ = 0.0;
+  mutable std::vector<DropoutState> dropout_;  // per marking: the dropout chain (see detect)
   double cell_m_ = 20.0;
   std::unordered_map<std::int64_t, std::vector<SegmentRef>> cells_;
 };

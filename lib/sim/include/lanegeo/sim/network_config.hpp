@@ -69,6 +69,10 @@ struct NetworkConfig {
   // one continuous polyline per line, as Lanelet2 draws it. The detections are the same
   // either way: the painted dashes.
   bool map_painted_dashes = true;
+  // With map_painted_dashes: the ends of every marking of the map digitised with Gaussian
+  // noise of this σ per coordinate (map_digitising.hpp, seeded), as annotating aerial imagery
+  // gives. 0 (default): exact ends.
+  double map_end_noise_sigma_m = 0.0;
 };
 
 }  // namespace lanegeo::sim

@@ -44,6 +44,21 @@ struct DetectionNoiseConfig {
   double false_positive_max_length_m = 15.0;
   double empty_frame_probability = 0.05;     // frames where nothing at all is reported
   double confidence_min = 0.5;  // confidence drawn uniformly in [min, 1], same for false ones
+  // Envelope features (noise_profiles.hpp); the defaults keep the model above unchanged, draw
+  // for draw.
+  /// 1 (default): a marking is missed independently in every frame. > 1: missing is
+  /// persistent, a two-state Markov chain per map marking advanced in every frame the marking
+  /// is visible: a missed marking stays missed for this many frames on average (geometric
+  /// runs), and marking_drop_probability is the long-run share of frames it is missed.
+  double marking_drop_mean_run_frames = 1.0;
+  /// > empty_frame_probability: the drive's empty-frame probability is drawn once, uniformly
+  /// in [empty_frame_probability, empty_frame_probability_max] (RngStream::Envelope).
+  double empty_frame_probability_max = 0.0;
+  double label_unknown_probability = 0.0;  // per real detection: type reported Unknown
+  double label_wrong_probability = 0.0;    //   or the other one of Solid / Dashed
+  /// > 0: two visible markings running side by side closer than this (a double line) are
+  /// reported as one Solid line midway between them.
+  double double_line_merge_distance_m = 0.0;
 };
 
 struct NoiseConfig {

@@ -37,6 +37,8 @@ class Rng {
 /// Stream ids used by the drive simulator (documented so that tests can reproduce a stream).
 enum class RngStream : std::uint64_t {
   Network = 1, Route = 2, Odometry = 3, Detections = 4, DashPhase = 5, Speed = 6,
+  Envelope = 7,        // once-per-drive draws of the detector envelope
+  MapDigitising = 8,   // noise of the map's digitised dash ends
 };
 
 inline Rng makeRng(std::uint64_t seed, RngStream stream) {

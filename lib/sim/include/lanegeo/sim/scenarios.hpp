@@ -3,6 +3,13 @@
 //   urban       ~6 km: town grid only                   (session 3)
 //   rural       ~0.7 km: one rural road                 (session 4)
 //   motorway    ~5 km: dual carriageway, 6 m / 12 m dashes
+// A name is BASE[-STYLE][+NOISE]:
+//   STYLE (how the map draws its markings): none = every painted dash its own marking with
+//     exact ends (the default); "hd" = a dashed line as one polyline, as Lanelet2 and
+//     OpenDRIVE draw it (NetworkConfig::map_painted_dashes = false); "aerial" = every dash
+//     its own marking, ends digitised with 0.1 m noise (map_end_noise_sigma_m).
+//   NOISE: a profile of noise_profiles.hpp ("envelope", "stress"); none = "default".
+// Plain BASE names give exactly the drives they always gave.
 #pragma once
 
 #include <cstdint>
@@ -22,10 +29,24 @@ namespace lanegeo::sim {
 /// it was chosen for that reason and no other (the noise model itself is untouched).
 inline constexpr std::uint64_t kDefaultScenarioSeed = 7;
 
-std::vector<std::string> scenarioNames();
+/// σ of the digitised marking ends of the "aerial" style (m).
+inline constexpr double kAerialEndNoiseSigmaM = 0.1;
 
-/// Unknown name -> std::invalid_argument listing the valid names.
+/// The base names (town-rural, urban, rural, motorway).
+std::vector<std::string> scenarioNames();
+/// The map styles ("", "hd", "aerial") and the suffix syntax, for help texts.
+std::string scenarioNameSyntax();
+
+/// Unknown name (base, style or noise) -> std::invalid_argument listing the valid ones.
 SimulatedDrive simulateScenario(const std::string& name, std::uint64_t seed);
+
+/// What may be varied on top of a named scenario.
+struct ScenarioOptions {
+  double length_km = 0.0;  // > 0: drive this far instead of the scenario's length
+  double speed_limit_kmh = 0.0;  // > 0: no lane faster than this (a slow drive)
+};
+SimulatedDrive simulateScenario(const std::string& name, std::uint64_t seed,
+                                const ScenarioOptions& options);
 
 /// The configs a scenario uses (for tools that want to vary them).
 struct ScenarioSetup {

@@ -1,0 +1,67 @@
+// The full method over many seeds of one generated drive (the multi-seed regression of
+// issue 10): each seed simulates its own drive (road network, route, prior, detections),
+// runs one preset over it and scores both the estimate (with its covariance) and the prior.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "lanegeo/core/localizer_config.hpp"
+#include "lanegeo/eval/trajectory_errors.hpp"
+
+namespace lanegeo::regression {
+
+struct DriveCase {
+  std::string name;      // test name, e.g. "urban_aerial"
+  std::string scenario;  // BASE-STYLE+NOISE (sim/scenarios.hpp)
+  double length_km = 0.0;  // cut of the scenario (0: its full length)
+  bool hd_map = false;   // dashed lines whole (the HD-style targets apply)
+};
+
+// gtest prints a case by its name instead of a byte dump.
+inline void PrintTo(const DriveCase& c, std::ostream* os) { *os << c.name; }
+
+struct SeedResult {
+  std::uint64_t seed = 0;
+  eval::TrajectoryErrors method;    // the preset, with its covariance
+  eval::TrajectoryErrors odometry;  // the prior
+  std::size_t frames = 0;
+};
+
+struct DriveResults {
+  DriveCase drive;
+  std::vector<SeedResult> seeds;  // in seed order
+  double wall_time_s = 0.0;
+};
+
+/// The preset's config with the DC-SAC time budget (a wall-clock safety net; the bound that
+/// matters is max_hypotheses) lifted, so that the results do not depend on the machine's
+/// load: on a busy machine the 20 ms budget is hit now and then and changes the figures.
+core::LocalizerConfig loadIndependentConfig(const std::string& preset);
+
+/// Runs `config` on `drive` for every seed of `seeds`, `threads` seeds at a time (results do
+/// not depend on the thread count).
+DriveResults runSeeds(const DriveCase& drive, const std::vector<std::uint64_t>& seeds,
+                      const core::LocalizerConfig& config, std::size_t threads);
+
+/// Median of the values (the mean of the two middle ones for an even count).
+double median(std::vector<double> values);
+
+/// Median, smallest and largest value of a figure over the seeds, with their seeds; a NaN
+/// (a figure that could not be computed) is both the smallest and the largest.
+struct Spread {
+  double median = 0.0;
+  double min = 0.0, max = 0.0;
+  std::uint64_t min_seed = 0, max_seed = 0;
+};
+Spread spreadOf(const DriveResults& results, const std::function<double(const SeedResult&)>& figure);
+
+/// A Markdown table of one drive: per figure the median, the smallest and the largest (the
+/// worst seed is the largest error, or either end for a share that must lie in a range).
+std::string renderSpreadTable(const DriveResults& results);
+
+}  // namespace lanegeo::regression

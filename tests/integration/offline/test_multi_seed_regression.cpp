@@ -1,0 +1,122 @@
+// Multi-seed regression (issue 10, "Targets"): the full method on generated drives (urban,
+// rural, town-rural; HD-style and aerial-style maps; the envelope noise) over seeds 1-10,
+// judged on the MEDIAN of the seeds and on HOW MANY seeds pass, never on one seed. The
+// bounds are the issue's and are not loosened: a check that today's method does not meet
+// runs under the ctest label `targets` (CMakeLists.txt says which). Each drive is simulated
+// and run once per process; its table (median, min, max per figure) is printed, and
+// appended to the file named by LANEGEO_MULTI_SEED_TABLE when set.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <functional>
+#include <iostream>
+#include <map>
+#include <sstream>
+
+#include "multi_seed_runs.hpp"
+
+namespace lanegeo::regression {
+namespace {
+
+constexpr const char* kFull = "self_tuning_cov";
+constexpr std::size_t kThreads = 2;
+// Drives are cut to 1.5-2 km (rural is 0.7 km whole) to keep the suite short.
+const DriveCase kDrives[] = {
+    {"urban_aerial", "urban-aerial+envelope", 1.5, false},
+    {"urban_hd", "urban-hd+envelope", 1.5, true},
+    {"rural_aerial", "rural-aerial+envelope", 0.0, false},
+    {"rural_hd", "rural-hd+envelope", 0.0, true},
+    {"town_rural_aerial", "town-rural-aerial+envelope", 2.0, false},
+    {"town_rural_hd", "town-rural-hd+envelope", 2.0, true},
+};
+
+std::vector<std::uint64_t> seeds() {
+  std::vector<std::uint64_t> s;
+  for (std::uint64_t k = 1; k <= 10; ++k) s.push_back(k);
+  return s;
+}
+
+const DriveResults& results(const DriveCase& drive) {
+  static std::map<std::string, DriveResults> cache;
+  if (const auto it = cache.find(drive.name); it != cache.end()) return it->second;
+  DriveResults r = runSeeds(drive, seeds(), loadIndependentConfig(kFull), kThreads);
+  const std::string table = renderSpreadTable(r);
+  std::cout << table << std::flush;
+  if (const char* path = std::getenv("LANEGEO_MULTI_SEED_TABLE")) std::ofstream(path, std::ios::app) << table;
+  return cache.emplace(drive.name, std::move(r)).first->second;
+}
+
+using Figure = std::function<double(const SeedResult&)>;
+using Bound = std::function<bool(double)>;
+
+/// The median of `figure` over the seeds meets `bound`.
+void expectMedian(const DriveResults& r, const std::string& what, const Figure& figure, const Bound& bound) {
+  const Spread s = spreadOf(r, figure);
+  EXPECT_TRUE(bound(s.median)) << r.drive.name << ": median " << what << " = " << s.median
+                               << " (min " << s.min << " seed " << s.min_seed << ", max " << s.max
+                               << " seed " << s.max_seed << ")";
+}
+
+/// Every seed meets `bound`; names the seeds that do not.
+void expectEverySeed(const DriveResults& r, const std::string& what, const Figure& figure, const Bound& bound) {
+  std::ostringstream failing;
+  std::size_t passed = 0;
+  for (const SeedResult& s : r.seeds) {
+    const double v = figure(s);
+    if (bound(v)) ++passed;
+    else failing << " seed " << s.seed << ": " << v << ";";
+  }
+  EXPECT_EQ(passed, r.seeds.size()) << r.drive.name << ": " << what << " met on " << passed << " of "
+                                    << r.seeds.size() << " seeds; not on" << failing.str();
+}
+
+double ate(const SeedResult& s) { return s.method.ate_rmse_m; }
+double rpe(const SeedResult& s) { return s.method.rpe_translation_mean_m; }
+double jitter(const SeedResult& s) { return s.method.rpe_translation_mean_m / s.odometry.rpe_translation_mean_m; }
+double lateral(const SeedResult& s) { return s.method.lateral_rmse_m; }
+double excursion(const SeedResult& s) { return s.method.longest_lateral_excursion_s; }
+double longitudinal(const SeedResult& s) { return s.method.longitudinal_rmse_m / s.odometry.longitudinal_rmse_m; }
+double ellipse(const SeedResult& s) { return s.method.ellipse95_share; }
+double coverage(const SeedResult& s) { return s.method.coverage; }
+
+const Bound kAte = [](double v) { return v <= 0.10; };           // aerial-style maps
+const Bound kRpe = [](double v) { return v <= 0.06; };           // aerial-style maps
+const Bound kJitter = [](double v) { return v <= 1.5; };         // RPE <= 1.5 x odometry's
+const Bound kLateral = [](double v) { return v <= 0.05; };       // HD-style maps
+const Bound kExcursion = [](double v) { return v <= 1.0; };      // no wrong lane > 1 s
+const Bound kLongitudinal = [](double v) { return v <= 1.0; };   // no worse than odometry
+const Bound kEllipse = [](double v) { return v >= 0.90 && v <= 0.99; };
+const Bound kCoverage = [](double v) { return v == 1.0; };
+
+class MultiSeed : public ::testing::TestWithParam<DriveCase> {
+ protected:
+  const DriveResults& r() const { return results(GetParam()); }
+  bool hd() const { return GetParam().hd_map; }
+};
+
+#define LANEGEO_ONLY_ON(cond, why) \
+  if (!(cond)) GTEST_SKIP() << why
+
+TEST_P(MultiSeed, AerialAteMedian) { LANEGEO_ONLY_ON(!hd(), "aerial-style target"); expectMedian(r(), "ATE (m)", ate, kAte); }
+TEST_P(MultiSeed, AerialAteEverySeed) { LANEGEO_ONLY_ON(!hd(), "aerial-style target"); expectEverySeed(r(), "ATE <= 0.10 m", ate, kAte); }
+TEST_P(MultiSeed, AerialRpeMedian) { LANEGEO_ONLY_ON(!hd(), "aerial-style target"); expectMedian(r(), "RPE (m)", rpe, kRpe); }
+TEST_P(MultiSeed, AerialRpeEverySeed) { LANEGEO_ONLY_ON(!hd(), "aerial-style target"); expectEverySeed(r(), "RPE <= 0.06 m", rpe, kRpe); }
+TEST_P(MultiSeed, NoAddedJitterMedian) { expectMedian(r(), "RPE / odometry RPE", jitter, kJitter); }
+TEST_P(MultiSeed, NoAddedJitterEverySeed) { expectEverySeed(r(), "RPE <= 1.5 x odometry RPE", jitter, kJitter); }
+TEST_P(MultiSeed, HdLateralMedian) { LANEGEO_ONLY_ON(hd(), "HD-style target"); expectMedian(r(), "lateral RMSE (m)", lateral, kLateral); }
+TEST_P(MultiSeed, HdLateralEverySeed) { LANEGEO_ONLY_ON(hd(), "HD-style target"); expectEverySeed(r(), "lateral RMSE <= 0.05 m", lateral, kLateral); }
+TEST_P(MultiSeed, HdNoWrongLaneMedian) { LANEGEO_ONLY_ON(hd(), "HD-style target"); expectMedian(r(), "longest lateral > 0.5 m (s)", excursion, kExcursion); }
+TEST_P(MultiSeed, HdNoWrongLaneEverySeed) { LANEGEO_ONLY_ON(hd(), "HD-style target"); expectEverySeed(r(), "no stretch > 1 s with lateral > 0.5 m", excursion, kExcursion); }
+TEST_P(MultiSeed, HdLongitudinalMedian) { LANEGEO_ONLY_ON(hd(), "HD-style target"); expectMedian(r(), "longitudinal RMSE / odometry's", longitudinal, kLongitudinal); }
+TEST_P(MultiSeed, HdLongitudinalEverySeed) { LANEGEO_ONLY_ON(hd(), "HD-style target"); expectEverySeed(r(), "longitudinal RMSE <= odometry's", longitudinal, kLongitudinal); }
+TEST_P(MultiSeed, EllipseShareMedian) { expectMedian(r(), "95 % ellipse share", ellipse, kEllipse); }
+TEST_P(MultiSeed, EllipseShareEverySeed) { expectEverySeed(r(), "95 % ellipse share in [0.90, 0.99]", ellipse, kEllipse); }
+TEST_P(MultiSeed, CoverageEverySeed) { expectEverySeed(r(), "coverage 100 %", coverage, kCoverage); }
+
+INSTANTIATE_TEST_SUITE_P(Drives, MultiSeed, ::testing::ValuesIn(kDrives),
+                         [](const ::testing::TestParamInfo<DriveCase>& i) { return i.param.name; });
+
+}  // namespace
+}  // namespace lanegeo::regression

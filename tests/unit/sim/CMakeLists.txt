@@ -1,5 +1,5 @@
 # lanegeo_sim: one test file per component.
-foreach(component network gauss_markov route trajectory odometry detections scenarios envelope)
+foreach(component network gauss_markov route trajectory odometry detections scenarios envelope golden_drives)
   lanegeo_add_gtest(NAME test_sim_${component} SOURCES ${component}_test.cpp
                     LIBS lanegeo_sim LABELS unit)
 endforeach()

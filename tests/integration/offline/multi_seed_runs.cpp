@@ -41,7 +41,8 @@ std::string fixed(double v, int decimals) {
 
 core::LocalizerConfig loadIndependentConfig(const std::string& preset) {
   core::LocalizerConfig c = core::presetConfig(preset);
-  c.dcsac.time_budget_ms = 1e9;
+  c.dcsac.time_budget_ms = 1e9;       // DC-SAC stops at max_hypotheses
+  c.graph.max_solver_time_s = 1e6;     // Ceres stops at max_iterations
   return c;
 }
 

@@ -38,9 +38,10 @@ struct DriveResults {
   double wall_time_s = 0.0;
 };
 
-/// The preset's config with the DC-SAC time budget (a wall-clock safety net; the bound that
-/// matters is max_hypotheses) lifted, so that the results do not depend on the machine's
-/// load: on a busy machine the 20 ms budget is hit now and then and changes the figures.
+/// The preset's config with its two wall-clock safety nets lifted (the DC-SAC time budget,
+/// bounded by max_hypotheses, and Ceres' max_solver_time_s, bounded by max_iterations), so
+/// that the results do not depend on the machine's load: on a busy machine their 20 ms are
+/// hit now and then and change the figures.
 core::LocalizerConfig loadIndependentConfig(const std::string& preset);
 
 /// Runs `config` on `drive` for every seed of `seeds`, `threads` seeds at a time (results do

@@ -104,8 +104,9 @@ localizer:
     huber_delta_sigma: 2.0                  # whitened units, Huber threshold
     dcs_phi: 1.0                            # whitened squared units, DCS Φ
     gnc_noise_bound_sigma: 3.0              # whitened units, GNC-TLS c̄
-    gnc_max_outer_iterations: 8             # GNC outer iterations (each a bounded solve)
+    gnc_final_mu: 100.0                     # GNC-TLS μ where the schedule ends (then TLS itself)
     gnc_mu_factor: 1.4                      # μ ← μ · factor per outer iteration
+    end_cauchy_scale_sigma: 3.0             # whitened units, Cauchy scale of marking-end landmarks (every preset); <= 0: none
     max_iterations: 6                       # Ceres iterations per solve
     max_solver_time_s: 0.02                 # s, Ceres max_solver_time_in_seconds per solve (safety net)
 
@@ -120,6 +121,9 @@ localizer:
     min_direction_cos: 0.8                  # cos of the largest angle between outward directions
     max_per_frame: 32                       # end landmarks per frame, at most
     require_known_type: true                # detections of unknown type give no ends
+    continuation_max_gap_m: 15.0            # m, farthest end facing another across a gap on its line
+    continuation_lateral_m: 0.3             # m, largest offset of that end from the line
+    gap_tolerance_m: 0.5                    # m, |map gap - detected gap| for a facing pair to be used
 
   # RelocalizationConfig: a confident DC-SAC jump moves the whole window
   relocalization:

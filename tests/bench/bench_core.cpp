@@ -8,7 +8,6 @@
 #include <algorithm>
 #include <chrono>
 #include <memory>
-#include <random>
 #include <string>
 #include <vector>
 
@@ -16,6 +15,7 @@
 #include "lanegeo/core/dc_sac.hpp"
 #include "lanegeo/core/localizer.hpp"
 #include "lanegeo/core/polyline.hpp"
+#include "lanegeo/core/random.hpp"
 #include "lanegeo/core/pseudo_entropy.hpp"
 #include "lanegeo/sim/scenarios.hpp"
 
@@ -124,7 +124,7 @@ void BM_DcSacFullPhi(benchmark::State& state) {
   std::vector<double> cpu;
   std::size_t hypotheses = 0, runs = 0;
   core::LocalMap local;
-  std::mt19937_64 rng(1);
+  core::Xoshiro256ss rng(1);
   for (auto _ : state) {
     for (const auto& [s, i] : by_entropy) {
       const core::Pose2 predicted = d.frames[i].prior;

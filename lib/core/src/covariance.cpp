@@ -54,4 +54,12 @@ Eigen::Matrix2d propagateCovariance(const Eigen::Vector2d& d, double theta,
          detection_sigma_m * detection_sigma_m * Eigen::Matrix2d::Identity();
 }
 
+Eigen::Matrix2d worldLandmarkCovariance(double predicted_yaw, const Pose2& correction,
+                                        const Eigen::Vector2d& d, const Eigen::Matrix3d& sigma_i,
+                                        double detection_sigma_m) {
+  const Eigen::Matrix2d rot = Pose2{0.0, 0.0, predicted_yaw}.rotation();  // R(θ̄)
+  // σ_d² I is invariant under rotation: rotating the whole of propagateCovariance is exact.
+  return rot * propagateCovariance(d, correction.yaw, sigma_i, detection_sigma_m) * rot.transpose();
+}
+
 }  // namespace lanegeo::core

@@ -12,10 +12,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-std::size_t uniformIndex(std::mt19937_64& rng, std::size_t n) {
-  return std::uniform_int_distribution<std::size_t>(0, n - 1)(rng);
-}
-
 Eigen::Vector2d perpendicular(const Eigen::Vector2d& t) { return {-t.y(), t.x()}; }
 
 bool insideArea(const Pose2& d, const SearchArea& a) {
@@ -41,7 +37,7 @@ double truncatedSum(const std::vector<DalmrPoint>& det, const std::vector<std::u
 
 /// Map candidates of detection point d: inside the disc Φ allows, compatible tangent and Δα.
 void candidates(const DalmrPoint& d, const LocalMap& local, const Pose2& predicted,
-                const SearchArea& area, const DcSacConfig& cfg, std::mt19937_64& rng,
+                const SearchArea& area, const DcSacConfig& cfg, Xoshiro256ss& rng,
                 std::vector<std::uint32_t>& out) {
   out.clear();
   // |R_Δ d + t_Δ - d| ≤ |t_Δ| + |d| θ_max bounds where x̄⊕ΔT can put d (θ ≤ 2 sin(θ/2)).
@@ -146,7 +142,7 @@ std::vector<Association> associateNearest(const std::vector<DalmrPoint>& det,
 
 DcSacResult runDcSac(const std::vector<DalmrPoint>& det, const LocalMap& local,
                      const Pose2& predicted, const SearchArea& area, const DcSacConfig& cfg,
-                     std::mt19937_64& rng) {
+                     Xoshiro256ss& rng) {
   DcSacResult result;
   const double tau = cfg.inlier_threshold_m;
   if (det.empty() || local.empty()) return result;

@@ -33,23 +33,28 @@ struct LaneMap::Index {
   std::unique_ptr<KdTree> tree;
 };
 
+void validateLaneMapConfig(const LaneMapConfig& c, const std::string& context,
+                           const std::string& prefix) {
+  const auto require = [&](bool ok, const char* field, const char* what) {
+    if (!ok) throw std::invalid_argument(context + ": " + prefix + field + " " + what);
+  };
+  require(std::isfinite(c.dalmr.resample_step_m) && c.dalmr.resample_step_m > 0.0,
+          "dalmr.resample_step_m", "must be > 0");
+  require(std::isfinite(c.dalmr.delta_angle_weight_m_per_rad) && c.dalmr.delta_angle_weight_m_per_rad >= 0.0,
+          "dalmr.delta_angle_weight_m_per_rad", "must be >= 0");
+  require(std::isfinite(c.min_segment_m) && c.min_segment_m >= 0.0, "min_segment_m", "must be >= 0");
+  require(c.max_points_per_marking >= 2, "max_points_per_marking", "must be >= 2");
+  require(std::isfinite(c.end_join_radius_m) && c.end_join_radius_m >= 0.0, "end_join_radius_m",
+          "must be >= 0");
+  require(std::isfinite(c.max_dash_length_m) && c.max_dash_length_m >= 0.0, "max_dash_length_m",
+          "must be >= 0");
+}
+
 LaneMap::~LaneMap() = default;
 
 LaneMap::LaneMap(const std::vector<MapMarking>& markings, const LaneMapConfig& config)
     : config_(config), index_(std::make_unique<Index>()) {
-  if (!(config.dalmr.resample_step_m > 0.0) || !std::isfinite(config.dalmr.resample_step_m))
-    throw std::invalid_argument("LaneMap: dalmr.resample_step_m must be finite and > 0, got " +
-                                std::to_string(config.dalmr.resample_step_m));
-  if (!(config.dalmr.delta_angle_weight_m_per_rad >= 0.0))
-    throw std::invalid_argument("LaneMap: dalmr.delta_angle_weight_m_per_rad must be >= 0");
-  if (!(config.min_segment_m >= 0.0))
-    throw std::invalid_argument("LaneMap: min_segment_m must be >= 0");
-  if (!(config.end_join_radius_m >= 0.0) || !std::isfinite(config.end_join_radius_m))
-    throw std::invalid_argument("LaneMap: end_join_radius_m must be finite and >= 0");
-  if (!(config.max_dash_length_m >= 0.0) || !std::isfinite(config.max_dash_length_m))
-    throw std::invalid_argument("LaneMap: max_dash_length_m must be finite and >= 0");
-  if (config.max_points_per_marking < 2)
-    throw std::invalid_argument("LaneMap: max_points_per_marking must be >= 2");
+  validateLaneMapConfig(config, "LaneMap", "");
   std::vector<double> dashed_lengths;
   for (const MapMarking& m : markings) {
     const CleanedPolyline clean = cleanPolyline(m.points, config.min_segment_m);

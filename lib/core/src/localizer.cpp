@@ -205,12 +205,11 @@ void Localizer::processFrame(const Frame& f, Estimate& e) {
           corrections_.push(r.correction, config_.covariance.window_frames);
           sigma_i = corrections_.covariance(config_.covariance);
         }
-        const Eigen::Matrix2d rot = initial.rotation();
         const double fs = config_.covariance.fixed_sigma_m;
         const auto covarianceOf = [&](const Eigen::Vector2d& d) -> Eigen::Matrix2d {
           if (!config_.covariance.enabled) return fs * fs * Eigen::Matrix2d::Identity();
-          return rot * propagateCovariance(d, r.correction.yaw, sigma_i, config_.covariance.detection_sigma_m) *
-                 rot.transpose();
+          return worldLandmarkCovariance(predicted.yaw, r.correction, d, sigma_i,  // R(θ̄) J Σ Jᵀ R(θ̄)ᵀ
+                                         config_.covariance.detection_sigma_m);
         };
         const std::size_t n = r.associations.size();
         const std::size_t keep = std::min(n, config_.graph.max_landmarks_per_frame);

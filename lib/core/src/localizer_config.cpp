@@ -49,59 +49,111 @@ void require(bool ok, const char* field, const char* what) {
 }
 bool finiteNonNeg(double v) { return std::isfinite(v) && v >= 0.0; }
 bool finitePos(double v) { return std::isfinite(v) && v > 0.0; }
+bool unitInterval(double v) { return std::isfinite(v) && v >= 0.0 && v <= 1.0; }
+
+void validateDcSac(const DcSacConfig& d) {
+  require(finiteNonNeg(d.search_x_m), "dcsac.search_x_m", "must be >= 0");
+  require(finiteNonNeg(d.search_y_m), "dcsac.search_y_m", "must be >= 0");
+  require(finiteNonNeg(d.search_yaw_rad) && d.search_yaw_rad < 1.5, "dcsac.search_yaw_rad",
+          "must be in [0, 1.5)");
+  require(finitePos(d.inlier_threshold_m), "dcsac.inlier_threshold_m", "must be > 0");
+  require(finitePos(d.pair_tolerance_m), "dcsac.pair_tolerance_m", "must be > 0");
+  require(finiteNonNeg(d.min_pair_distance_m), "dcsac.min_pair_distance_m", "must be >= 0");
+  require(finiteNonNeg(d.tangent_tolerance_rad) && d.tangent_tolerance_rad < 1.5,
+          "dcsac.tangent_tolerance_rad", "must be in [0, 1.5)");
+  require(d.max_hypotheses >= 1, "dcsac.max_hypotheses", "must be >= 1");
+  require(d.map_pairs_per_sample >= 1, "dcsac.map_pairs_per_sample", "must be >= 1");
+  require(d.max_candidates_per_point >= 1, "dcsac.max_candidates_per_point", "must be >= 1");
+  require(d.score_points >= 1, "dcsac.score_points", "must be >= 1");
+  require(d.refit_iterations <= 100, "dcsac.refit_iterations", "must be <= 100");
+  require(finitePos(d.time_budget_ms), "dcsac.time_budget_ms", "must be > 0");
+}
+
+void validateCovariance(const CovarianceConfig& c) {
+  require(c.window_frames >= 2, "covariance.window_frames", "must be >= 2");
+  require(c.min_samples >= 2 && c.min_samples <= c.window_frames, "covariance.min_samples",
+          "must be in [2, covariance.window_frames]");
+  require(finitePos(c.floor_sigma_xy_m), "covariance.floor_sigma_xy_m", "must be > 0");
+  require(finitePos(c.floor_sigma_yaw_rad), "covariance.floor_sigma_yaw_rad", "must be > 0");
+  require(finitePos(c.initial_sigma_xy_m), "covariance.initial_sigma_xy_m", "must be > 0");
+  require(finitePos(c.initial_sigma_yaw_rad), "covariance.initial_sigma_yaw_rad", "must be > 0");
+  require(finitePos(c.detection_sigma_m), "covariance.detection_sigma_m", "must be > 0");
+  require(finitePos(c.fixed_sigma_m), "covariance.fixed_sigma_m", "must be > 0");
+}
+
+void validateGraph(const WindowGraphConfig& g) {
+  require(g.window_frames >= 2, "graph.window_frames", "must be >= 2");
+  require(finitePos(g.odometry_sigma_translation_m), "graph.odometry_sigma_translation_m", "must be > 0");
+  require(finiteNonNeg(g.odometry_sigma_translation_per_m), "graph.odometry_sigma_translation_per_m", "must be >= 0");
+  require(finitePos(g.odometry_sigma_yaw_rad), "graph.odometry_sigma_yaw_rad", "must be > 0");
+  require(finitePos(g.initial_sigma_xy_m), "graph.initial_sigma_xy_m", "must be > 0");
+  require(finitePos(g.initial_sigma_yaw_rad), "graph.initial_sigma_yaw_rad", "must be > 0");
+  require(finitePos(g.absolute_prior_sigma_xy_m), "graph.absolute_prior_sigma_xy_m", "must be > 0");
+  require(finitePos(g.absolute_prior_sigma_yaw_rad), "graph.absolute_prior_sigma_yaw_rad", "must be > 0");
+  require(std::isfinite(g.motion_prior_sigma_accel_mps2), "graph.motion_prior_sigma_accel_mps2",
+          "must be finite (<= 0 disables it)");
+  require(g.max_landmarks_per_frame >= 1, "graph.max_landmarks_per_frame", "must be >= 1");
+  require(g.robust_loss == RobustLoss::None || g.robust_loss == RobustLoss::Huber ||
+              g.robust_loss == RobustLoss::Dcs || g.robust_loss == RobustLoss::GncTls,
+          "graph.robust_loss", "must be none, huber, dcs or gnc_tls");
+  require(finitePos(g.huber_delta_sigma), "graph.huber_delta_sigma", "must be > 0");
+  require(finitePos(g.dcs_phi), "graph.dcs_phi", "must be > 0");
+  require(finitePos(g.gnc_noise_bound_sigma), "graph.gnc_noise_bound_sigma", "must be > 0");
+  require(finitePos(g.gnc_final_mu), "graph.gnc_final_mu", "must be > 0");
+  require(std::isfinite(g.gnc_mu_factor) && g.gnc_mu_factor > 1.0, "graph.gnc_mu_factor", "must be > 1");
+  require(std::isfinite(g.end_cauchy_scale_sigma), "graph.end_cauchy_scale_sigma",
+          "must be finite (<= 0 disables it)");
+  require(g.max_iterations >= 1, "graph.max_iterations", "must be >= 1");
+  require(finitePos(g.max_solver_time_s), "graph.max_solver_time_s", "must be > 0");
+}
+
+void validateEnds(const MarkingEndConfig& e) {
+  require(finitePos(e.match_radius_m), "ends.match_radius_m", "must be > 0");
+  require(finiteNonNeg(e.ambiguity_margin_m), "ends.ambiguity_margin_m", "must be >= 0");
+  require(finiteNonNeg(e.edge_margin_m), "ends.edge_margin_m", "must be >= 0");
+  require(finiteNonNeg(e.min_polyline_length_m), "ends.min_polyline_length_m", "must be >= 0");
+  require(std::isfinite(e.min_direction_cos) && std::abs(e.min_direction_cos) <= 1.0,
+          "ends.min_direction_cos", "must be in [-1, 1]");
+  require(finiteNonNeg(e.continuation_lateral_m), "ends.continuation_lateral_m", "must be >= 0");
+  require(finiteNonNeg(e.continuation_max_gap_m), "ends.continuation_max_gap_m", "must be >= 0");
+  require(finiteNonNeg(e.gap_tolerance_m), "ends.gap_tolerance_m", "must be >= 0");
+}
+
+void validateStateAndInput(const StateConfig& s, const InputConfig& in) {
+  require(s.min_inliers >= 3, "state.min_inliers", "must be >= 3");
+  require(s.init_frames >= 1, "state.init_frames", "must be >= 1");
+  require(s.degrade_after_frames >= 1, "state.degrade_after_frames", "must be >= 1");
+  require(s.lost_after_frames > s.degrade_after_frames, "state.lost_after_frames",
+          "must exceed state.degrade_after_frames");
+  require(s.recover_after_frames >= 1, "state.recover_after_frames", "must be >= 1");
+  require(std::isfinite(s.lost_search_scale) && s.lost_search_scale >= 1.0, "state.lost_search_scale",
+          "must be >= 1");
+  require(in.max_points_per_polyline >= 2, "input.max_points_per_polyline", "must be >= 2");
+  require(in.max_points_per_frame >= 2, "input.max_points_per_frame", "must be >= 2");
+  require(in.max_polylines_per_frame >= 1, "input.max_polylines_per_frame", "must be >= 1");
+  require(finitePos(in.max_detection_range_m), "input.max_detection_range_m", "must be > 0");
+  require(finitePos(in.max_abs_coordinate_m), "input.max_abs_coordinate_m", "must be > 0");
+  require(finitePos(in.max_prior_jump_m), "input.max_prior_jump_m", "must be > 0");
+  require(finiteNonNeg(in.min_segment_m), "input.min_segment_m", "must be >= 0");
+  require(finitePos(in.local_map_max_radius_m), "input.local_map_max_radius_m", "must be > 0");
+}
 }  // namespace
 
 void validateConfig(const LocalizerConfig& c) {
+  validateLaneMapConfig(c.map, "LocalizerConfig", "map.");
   require(std::isfinite(c.self_tuning.s_min_per_m) && c.self_tuning.s_min_per_m < 0.0,
           "self_tuning.s_min_per_m", "must be finite and < 0");
   require(finitePos(c.self_tuning.entropy.entropy_step_m), "self_tuning.entropy.entropy_step_m", "must be > 0");
-  require(finiteNonNeg(c.dcsac.search_x_m), "dcsac.search_x_m", "must be >= 0");
-  require(finiteNonNeg(c.dcsac.search_y_m), "dcsac.search_y_m", "must be >= 0");
-  require(finiteNonNeg(c.dcsac.search_yaw_rad) && c.dcsac.search_yaw_rad < 1.5,
-          "dcsac.search_yaw_rad", "must be in [0, 1.5)");
-  require(finitePos(c.dcsac.inlier_threshold_m), "dcsac.inlier_threshold_m", "must be > 0");
-  require(finitePos(c.dcsac.pair_tolerance_m), "dcsac.pair_tolerance_m", "must be > 0");
-  require(finiteNonNeg(c.dcsac.min_pair_distance_m), "dcsac.min_pair_distance_m", "must be >= 0");
-  require(c.dcsac.max_hypotheses >= 1, "dcsac.max_hypotheses", "must be >= 1");
-  require(c.dcsac.score_points >= 1, "dcsac.score_points", "must be >= 1");
-  require(finitePos(c.dcsac.time_budget_ms), "dcsac.time_budget_ms", "must be > 0");
-  require(c.covariance.window_frames >= 2, "covariance.window_frames", "must be >= 2");
-  require(finitePos(c.covariance.floor_sigma_xy_m), "covariance.floor_sigma_xy_m", "must be > 0");
-  require(finitePos(c.covariance.floor_sigma_yaw_rad), "covariance.floor_sigma_yaw_rad", "must be > 0");
-  require(finitePos(c.covariance.initial_sigma_xy_m), "covariance.initial_sigma_xy_m", "must be > 0");
-  require(finitePos(c.covariance.initial_sigma_yaw_rad), "covariance.initial_sigma_yaw_rad", "must be > 0");
-  require(finitePos(c.covariance.detection_sigma_m), "covariance.detection_sigma_m", "must be > 0");
-  require(finitePos(c.covariance.fixed_sigma_m), "covariance.fixed_sigma_m", "must be > 0");
-  require(c.graph.window_frames >= 2, "graph.window_frames", "must be >= 2");
-  require(finitePos(c.graph.odometry_sigma_translation_m), "graph.odometry_sigma_translation_m", "must be > 0");
-  require(finiteNonNeg(c.graph.odometry_sigma_translation_per_m), "graph.odometry_sigma_translation_per_m", "must be >= 0");
-  require(finitePos(c.graph.odometry_sigma_yaw_rad), "graph.odometry_sigma_yaw_rad", "must be > 0");
-  require(finitePos(c.graph.initial_sigma_xy_m), "graph.initial_sigma_xy_m", "must be > 0");
-  require(finitePos(c.graph.initial_sigma_yaw_rad), "graph.initial_sigma_yaw_rad", "must be > 0");
-  require(c.graph.max_landmarks_per_frame >= 1, "graph.max_landmarks_per_frame", "must be >= 1");
-  require(finitePos(c.graph.huber_delta_sigma), "graph.huber_delta_sigma", "must be > 0");
-  require(finitePos(c.graph.dcs_phi), "graph.dcs_phi", "must be > 0");
-  require(finitePos(c.graph.gnc_noise_bound_sigma), "graph.gnc_noise_bound_sigma", "must be > 0");
-  require(std::isfinite(c.graph.gnc_mu_factor) && c.graph.gnc_mu_factor > 1.0, "graph.gnc_mu_factor", "must be > 1");
-  require(c.graph.max_iterations >= 1, "graph.max_iterations", "must be >= 1");
-  require(finitePos(c.graph.max_solver_time_s), "graph.max_solver_time_s", "must be > 0");
-  require(finitePos(c.ends.match_radius_m), "ends.match_radius_m", "must be > 0");
-  require(finiteNonNeg(c.ends.ambiguity_margin_m), "ends.ambiguity_margin_m", "must be >= 0");
-  require(finiteNonNeg(c.ends.edge_margin_m), "ends.edge_margin_m", "must be >= 0");
-  require(finiteNonNeg(c.ends.min_polyline_length_m), "ends.min_polyline_length_m", "must be >= 0");
-  require(std::isfinite(c.ends.min_direction_cos) && std::abs(c.ends.min_direction_cos) <= 1.0,
-          "ends.min_direction_cos", "must be in [-1, 1]");
-  require(c.state.min_inliers >= 3, "state.min_inliers", "must be >= 3");
-  require(c.state.lost_after_frames > c.state.degrade_after_frames, "state.lost_after_frames",
-          "must exceed state.degrade_after_frames");
-  require(finitePos(c.state.lost_search_scale), "state.lost_search_scale", "must be > 0");
-  require(c.input.max_points_per_polyline >= 2, "input.max_points_per_polyline", "must be >= 2");
-  require(c.input.max_points_per_frame >= 2, "input.max_points_per_frame", "must be >= 2");
-  require(finitePos(c.input.max_detection_range_m), "input.max_detection_range_m", "must be > 0");
-  require(finitePos(c.input.max_abs_coordinate_m), "input.max_abs_coordinate_m", "must be > 0");
-  require(finitePos(c.input.max_prior_jump_m), "input.max_prior_jump_m", "must be > 0");
-  require(finiteNonNeg(c.input.min_segment_m), "input.min_segment_m", "must be >= 0");
-  require(finitePos(c.input.local_map_max_radius_m), "input.local_map_max_radius_m", "must be > 0");
+  validateDcSac(c.dcsac);
+  validateCovariance(c.covariance);
+  validateGraph(c.graph);
+  validateEnds(c.ends);
+  const RelocalizationConfig& r = c.relocalization;
+  require(finitePos(r.jump_translation_m), "relocalization.jump_translation_m", "must be > 0");
+  require(finitePos(r.jump_yaw_rad), "relocalization.jump_yaw_rad", "must be > 0");
+  require(unitInterval(r.min_search_fraction), "relocalization.min_search_fraction", "must be in [0, 1]");
+  require(unitInterval(r.min_inlier_ratio), "relocalization.min_inlier_ratio", "must be in [0, 1]");
+  validateStateAndInput(c.state, c.input);
 }
 
 }  // namespace lanegeo::core

@@ -23,7 +23,12 @@ ceres::CostFunction* landmarkCost(const GraphLandmark& lm, bool point_to_line) {
   return new PointToPointResidual(lm.detection, lm.landmark, lm.covariance);
 }
 
+// A marking end has its own Cauchy loss in every preset (window_graph.hpp); the graph's
+// robust loss applies to the DC-SAC associations.
 ceres::LossFunction* landmarkLoss(GraphLandmark& lm, const WindowGraphConfig& c) {
+  if (lm.point_to_point) {
+    return c.end_cauchy_scale_sigma > 0.0 ? new ceres::CauchyLoss(c.end_cauchy_scale_sigma) : nullptr;
+  }
   switch (c.robust_loss) {
     case RobustLoss::Huber: return new ceres::HuberLoss(c.huber_delta_sigma);
     case RobustLoss::Dcs: return new DcsLoss(c.dcs_phi);
@@ -192,6 +197,10 @@ GraphSolveSummary WindowGraph::solve() {
   if (config_.robust_loss != RobustLoss::GncTls) {
     s.final_cost = solveOnce(&s.iterations, &s.usable);
   } else {
+    // GNC-TLS (gnc_tls.hpp): μ runs from gncInitialMu up by gnc_mu_factor to gnc_final_mu,
+    // then one last stage with the TLS weights themselves (μ = ∞, binary). It stops earlier
+    // once every weight is binary: those are then the TLS weights at the current estimate.
+    // Marking ends keep weight 1 (they have their own loss, see landmarkLoss).
     for (Frame& f : frames_)
       for (GraphLandmark& lm : f.landmarks) lm.gnc_weight = 1.0;
     const double c2 = config_.gnc_noise_bound_sigma * config_.gnc_noise_bound_sigma;
@@ -199,19 +208,25 @@ GraphSolveSummary WindowGraph::solve() {
     double max_r2 = 0.0;
     for (const Frame& f : frames_)
       for (const GraphLandmark& lm : f.landmarks)
-        max_r2 = std::max(max_r2, landmarkResidualSq(lm, config_.point_to_line, f.x.data()));
+        if (!lm.point_to_point)
+          max_r2 = std::max(max_r2, landmarkResidualSq(lm, config_.point_to_line, f.x.data()));
     double mu = gncInitialMu(max_r2, c2);
-    for (std::size_t outer = 0; outer < config_.gnc_max_outer_iterations; ++outer) {
+    // Every residual already below c̄ (μ₀ = ∞): all weights stay 1, the start is the answer.
+    const std::size_t stages =
+        std::isfinite(mu) ? gncScheduleStages(mu, config_.gnc_final_mu, config_.gnc_mu_factor) + 1 : 0;
+    for (std::size_t stage = 0; stage < stages; ++stage) {  // bounded by the schedule
+      if (stage + 1 == stages) mu = INFINITY;               // after the final μ: TLS
       double undecided = 0.0;  // Σ w (1 - w): 0 when every weight is binary
       for (Frame& f : frames_)
         for (GraphLandmark& lm : f.landmarks) {
+          if (lm.point_to_point) continue;
           lm.gnc_weight =
               gncTlsWeight(landmarkResidualSq(lm, config_.point_to_line, f.x.data()), c2, mu);
           undecided += lm.gnc_weight * (1.0 - lm.gnc_weight);
         }
       s.final_cost = solveOnce(&s.iterations, &s.usable);
       ++s.gnc_outer_iterations;
-      if (!std::isfinite(mu) || undecided < 1e-6) break;
+      if (undecided < 1e-9) break;
       mu *= config_.gnc_mu_factor;
     }
   }

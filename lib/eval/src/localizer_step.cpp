@@ -5,13 +5,6 @@
 namespace lanegeo::eval {
 namespace {
 
-bool sameMapConfig(const core::LaneMapConfig& a, const core::LaneMapConfig& b) {
-  return a.dalmr.resample_step_m == b.dalmr.resample_step_m &&
-         a.dalmr.delta_angle_weight_m_per_rad == b.dalmr.delta_angle_weight_m_per_rad &&
-         a.min_segment_m == b.min_segment_m &&
-         a.max_points_per_marking == b.max_points_per_marking;
-}
-
 /// The preset's engine seed when none is given: the Localizer's default.
 constexpr std::uint64_t kDefaultLocalizerSeed = 1;
 
@@ -50,7 +43,7 @@ std::shared_ptr<const core::LaneMap> LocalizerSteps::mapFor(
     const core::LaneMapConfig& config) const {
   const std::lock_guard<std::mutex> lock(mutex_);
   for (const auto& [c, map] : maps_)
-    if (sameMapConfig(c, config)) return map;
+    if (c == config) return map;  // every map field (lane_map.hpp)
   auto map = core::LaneMap::build(markings_, config);
   maps_.emplace_back(config, map);
   return map;

@@ -55,8 +55,9 @@ void visitLocalizerFields(core::LocalizerConfig& c, Visitor&& v) {
   v("graph.huber_delta_sigma", c.graph.huber_delta_sigma);
   v("graph.dcs_phi", c.graph.dcs_phi);
   v("graph.gnc_noise_bound_sigma", c.graph.gnc_noise_bound_sigma);
-  v("graph.gnc_max_outer_iterations", c.graph.gnc_max_outer_iterations);
+  v("graph.gnc_final_mu", c.graph.gnc_final_mu);
   v("graph.gnc_mu_factor", c.graph.gnc_mu_factor);
+  v("graph.end_cauchy_scale_sigma", c.graph.end_cauchy_scale_sigma);
   v("graph.absolute_prior_sigma_xy_m", c.graph.absolute_prior_sigma_xy_m);
   v("graph.absolute_prior_sigma_yaw_rad", c.graph.absolute_prior_sigma_yaw_rad);
   v("graph.motion_prior_sigma_accel_mps2", c.graph.motion_prior_sigma_accel_mps2);
@@ -71,6 +72,9 @@ void visitLocalizerFields(core::LocalizerConfig& c, Visitor&& v) {
   v("ends.min_direction_cos", c.ends.min_direction_cos);
   v("ends.max_per_frame", c.ends.max_per_frame);
   v("ends.require_known_type", c.ends.require_known_type);
+  v("ends.continuation_max_gap_m", c.ends.continuation_max_gap_m);
+  v("ends.continuation_lateral_m", c.ends.continuation_lateral_m);
+  v("ends.gap_tolerance_m", c.ends.gap_tolerance_m);
 
   v("relocalization.enabled", c.relocalization.enabled);
   v("relocalization.jump_translation_m", c.relocalization.jump_translation_m);

@@ -3,10 +3,10 @@
 #pragma once
 
 #include <cmath>
-#include <random>
 #include <vector>
 
 #include "lanegeo/core/marking.hpp"
+#include "lanegeo/core/random.hpp"
 #include "lanegeo/core/se2.hpp"
 
 namespace lanegeo::core::test {
@@ -67,9 +67,8 @@ inline std::vector<MapMarking> intersection() {
 /// The parts of the map markings within the detector's area at `pose`, in the vehicle
 /// frame, sampled every ~1 m, with Gaussian noise sigma (each coordinate).
 inline std::vector<DetectedMarking> detect(const std::vector<MapMarking>& map, const Pose2& pose,
-                                           double noise_sigma, std::mt19937_64& rng,
+                                           double noise_sigma, Xoshiro256ss& rng,
                                            double max_x = 30.0, double max_abs_y = 12.0) {
-  std::normal_distribution<double> noise(0.0, noise_sigma);
   std::vector<DetectedMarking> out;
   const Pose2 inv = pose.inverse();
   for (const MapMarking& mk : map) {
@@ -82,7 +81,8 @@ inline std::vector<DetectedMarking> detect(const std::vector<MapMarking>& map, c
         const Eigen::Vector2d v = inv.transform(a + (b - a) * (static_cast<double>(k) / n));
         const bool inside = v.x() >= 3.0 && v.x() <= max_x && std::abs(v.y()) <= max_abs_y;
         if (inside) {
-          d.points.push_back(v + Eigen::Vector2d(noise(rng), noise(rng)));
+          const double nx = noise_sigma * standardNormal(rng);  // x drawn first, then y
+          d.points.push_back(v + Eigen::Vector2d(nx, noise_sigma * standardNormal(rng)));
         } else if (d.points.size() >= 2) {
           out.push_back(d);
           d.points.clear();
@@ -97,11 +97,12 @@ inline std::vector<DetectedMarking> detect(const std::vector<MapMarking>& map, c
 }
 
 /// Adds `count` outlier polylines (random straight pieces, unknown type) in the area.
-inline void addOutliers(std::vector<DetectedMarking>& det, int count, std::mt19937_64& rng) {
-  std::uniform_real_distribution<double> ux(3.0, 30.0), uy(-12.0, 12.0), ua(-kPi, kPi);
+inline void addOutliers(std::vector<DetectedMarking>& det, int count, Xoshiro256ss& rng) {
   for (int k = 0; k < count; ++k) {
-    const Eigen::Vector2d a(ux(rng), uy(rng));
-    const Eigen::Vector2d dir(std::cos(ua(rng)), std::sin(ua(rng)));
+    const double ax = uniformReal(rng, 3.0, 30.0);
+    const Eigen::Vector2d a(ax, uniformReal(rng, -12.0, 12.0));
+    const double angle = uniformReal(rng, -kPi, kPi);
+    const Eigen::Vector2d dir(std::cos(angle), std::sin(angle));
     DetectedMarking d;
     for (int i = 0; i < 8; ++i) d.points.push_back(a + dir * i);
     det.push_back(d);

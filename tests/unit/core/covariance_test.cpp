@@ -77,5 +77,48 @@ TEST(Eq12Propagation, YawUncertaintyGrowsWithRange) {
   EXPECT_NEAR(with_noise(0, 0), 0.0025, 1e-15);
 }
 
+
+TEST(WorldLandmarkCovariance, RotatesByThePredictedYawNotTheCorrectedOne) {
+  // Hand case: only Δx of the correction is uncertain (σ 0.5 m), detection at the vehicle
+  // origin (J = [I 0]), predicted yaw 0, correction yaw 90°. The world point is
+  // w = t̄ + R(θ̄)(Δt + R(Δθ) d) = t̄ + Δt: Δx moves it along world x, whatever Δθ is.
+  // Rotating by θ̄ + Δθ = 90° would put the uncertainty on world y instead.
+  const double kPi = 3.14159265358979323846;
+  const Eigen::Matrix3d sigma = Eigen::Vector3d(0.25, 0.0, 0.0).asDiagonal();
+  const Eigen::Matrix2d c =
+      worldLandmarkCovariance(0.0, Pose2{0.0, 0.0, kPi / 2.0}, Eigen::Vector2d::Zero(), sigma, 0.05);
+  EXPECT_NEAR(c(0, 0), 0.25 + 0.0025, 1e-12);
+  EXPECT_NEAR(c(1, 1), 0.0025, 1e-12);
+  EXPECT_NEAR(c(0, 1), 0.0, 1e-12);
+}
+
+TEST(WorldLandmarkCovariance, EqualsFiniteDifferencePropagationThroughTheComposition) {
+  // Generic case: w(ΔT) = (x̄ ⊕ ΔT)·d, its Jacobian by central differences, Cov = Jw Σ Jwᵀ + σ².
+  const Pose2 predicted{12.0, -3.0, 0.7};
+  const Pose2 correction{0.4, -0.3, 0.25};
+  const Eigen::Vector2d d(15.0, 4.0);
+  Eigen::Matrix3d sigma;
+  sigma << 0.09, 0.01, 0.002, 0.01, 0.04, -0.001, 0.002, -0.001, 0.0004;
+  Eigen::Matrix<double, 2, 3> jw;
+  const double h = 1e-6;
+  for (int k = 0; k < 3; ++k) {
+    Eigen::Vector3d step = Eigen::Vector3d::Zero();
+    step[k] = h;
+    const auto at = [&](const Eigen::Vector3d& dt) {
+      const Pose2 c{correction.x + dt.x(), correction.y + dt.y(), correction.yaw + dt.z()};
+      return predicted.compose(c).transform(d);
+    };
+    jw.col(k) = (at(step) - at(-step)) / (2.0 * h);
+  }
+  const Eigen::Matrix2d expected = jw * sigma * jw.transpose() + 0.05 * 0.05 * Eigen::Matrix2d::Identity();
+  const Eigen::Matrix2d got = worldLandmarkCovariance(predicted.yaw, correction, d, sigma, 0.05);
+  EXPECT_LT((got - expected).norm(), 1e-6 * expected.norm()) << got << "\n" << expected;
+  // The rotation of the corrected yaw (the former code) is off by 2.8e-3 m² here, over a
+  // thousand times the agreement required above.
+  const Eigen::Matrix2d r = Pose2{0.0, 0.0, predicted.yaw + correction.yaw}.rotation();
+  const Eigen::Matrix2d wrong = r * propagateCovariance(d, correction.yaw, sigma, 0.05) * r.transpose();
+  EXPECT_GT((wrong - expected).norm(), 1e-3);
+}
+
 }  // namespace
 }  // namespace lanegeo::core

@@ -37,7 +37,7 @@ class DcSacIntersection : public ::testing::Test {
  protected:
   void SetUp() override {
     map_ = LaneMap::build(test::intersection());
-    std::mt19937_64 rng(11);
+    Xoshiro256ss rng(11);
     const Pose2 truth{-24.0, -2.5, 0.03};
     std::vector<DetectedMarking> det = test::detect(test::intersection(), truth, 0.02, rng);
     std::size_t inlier_points = 0;
@@ -56,7 +56,7 @@ class DcSacIntersection : public ::testing::Test {
 };
 
 TEST_F(DcSacIntersection, RecoversKnownCorrectionWithHalfOutliers) {
-  std::mt19937_64 rng(5);
+  Xoshiro256ss rng(5);
   const DcSacResult r = runDcSac(points_, local_, predicted_, {5.0, 5.0, 0.2}, deterministicConfig(), rng);
   EXPECT_NEAR(r.correction.x, true_delta_.x, 0.05);
   EXPECT_NEAR(r.correction.y, true_delta_.y, 0.05);
@@ -70,7 +70,7 @@ TEST_F(DcSacIntersection, RecoversKnownCorrectionWithHalfOutliers) {
 }
 
 TEST_F(DcSacIntersection, SameSeedSameResult) {
-  std::mt19937_64 a(42), b(42);
+  Xoshiro256ss a(42), b(42);
   const DcSacResult ra = runDcSac(points_, local_, predicted_, {5.0, 5.0, 0.2}, deterministicConfig(), a);
   const DcSacResult rb = runDcSac(points_, local_, predicted_, {5.0, 5.0, 0.2}, deterministicConfig(), b);
   EXPECT_EQ(ra.correction.x, rb.correction.x);
@@ -81,7 +81,7 @@ TEST_F(DcSacIntersection, SameSeedSameResult) {
 }
 
 TEST_F(DcSacIntersection, CorrectionOutsideTheAreaIsNotReturned) {
-  std::mt19937_64 rng(5);
+  Xoshiro256ss rng(5);
   const SearchArea small{0.5, 0.5, 0.02};  // the true ΔT (1.2, -0.8) lies outside
   const DcSacResult r = runDcSac(points_, local_, predicted_, small, deterministicConfig(), rng);
   EXPECT_LE(std::abs(r.correction.x), 0.5);
@@ -91,13 +91,13 @@ TEST_F(DcSacIntersection, CorrectionOutsideTheAreaIsNotReturned) {
 
 TEST(DcSac, ZeroAreaIsExactlyNearestNeighbour) {
   const auto map = LaneMap::build(test::straightRoad(-50, 100));
-  std::mt19937_64 det_rng(1);
+  Xoshiro256ss det_rng(1);
   const Pose2 truth{10.0, 0.2, 0.0};
   const auto points = dalmr(test::detect(test::straightRoad(-50, 100), truth, 0.01, det_rng), *map);
   const Pose2 predicted{10.5, 0.1, 0.002};  // along-track 0.5 m off: invisible on this road
   LocalMap local;
   local.build(*map, predicted.translation(), 60.0, 1.0);
-  std::mt19937_64 rng(9);
+  Xoshiro256ss rng(9);
   const DcSacConfig cfg = deterministicConfig();
   const DcSacResult r = runDcSac(points, local, predicted, SearchArea{}, cfg, rng);
   EXPECT_EQ(r.correction.x, 0.0);
@@ -121,7 +121,7 @@ TEST(DcSac, EmptyInputsGiveEmptyResults) {
   const auto map = LaneMap::build(test::straightRoad(0, 10));
   LocalMap local;
   local.build(*map, {1000.0, 1000.0}, 10.0, 1.0);  // far away: empty
-  std::mt19937_64 rng(1);
+  Xoshiro256ss rng(1);
   const DcSacResult r = runDcSac({}, local, Pose2{}, {5, 5, 0.2}, DcSacConfig{}, rng);
   EXPECT_EQ(r.inliers, 0U);
   EXPECT_TRUE(r.associations.empty());

@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <random>
 #include <stdexcept>
 #include <thread>
 
@@ -48,10 +47,10 @@ TEST(LaneMap, InvalidConfigThrowsNamingTheField) {
 
 TEST(LaneMap, RadiusQueryEqualsBruteForce) {
   const auto map = LaneMap::build(test::intersection());
-  std::mt19937_64 rng(3);
-  std::uniform_real_distribution<double> u(-50, 50);
+  Xoshiro256ss rng(3);
   for (int trial = 0; trial < 20; ++trial) {
-    const Eigen::Vector2d c(u(rng), u(rng));
+    const double cx = uniformReal(rng, -50.0, 50.0);
+    const Eigen::Vector2d c(cx, uniformReal(rng, -50.0, 50.0));
     std::vector<std::uint32_t> got;
     map->radiusQuery(c, 12.0, got);
     std::sort(got.begin(), got.end());

@@ -4,7 +4,6 @@
 
 #include <Eigen/Dense>
 
-#include <random>
 #include <stdexcept>
 
 #include "core_test_scenes.hpp"
@@ -83,7 +82,7 @@ class LocalizerBadInput : public ::testing::Test {
   }
   std::vector<MapMarking> road_;
   Localizer loc_{presetConfig("self_tuning_cov"), 7};
-  std::mt19937_64 rng_{3};
+  Xoshiro256ss rng_{3};
   double stamp_ = 100.0, x_ = 0.0;
 };
 
@@ -202,7 +201,7 @@ TEST(Localizer, FullMethodConvergesThroughAnIntersection) {
   const std::vector<MapMarking> map = test::intersection();
   Localizer loc(presetConfig("self_tuning_cov"), 1);
   loc.setMap(LaneMap::build(map));
-  std::mt19937_64 rng(5);
+  Xoshiro256ss rng(5);
   const Pose2 bias{1.0, -0.8, 0.01};  // constant odometry offset (world)
   Estimate e;
   for (int k = 0; k <= 40; ++k) {
@@ -230,7 +229,7 @@ TEST(Localizer, SearchesTheFullAreaWhileInitializingThenSelfTunes) {
   const LocalizerConfig config = presetConfig("self_tuning_cov");
   Localizer loc(config, 1);
   loc.setMap(LaneMap::build(map));
-  std::mt19937_64 rng(11);
+  Xoshiro256ss rng(11);
   const SearchArea full = config.dcsac.maxArea();
   bool tracked = false;
   for (int k = 0; k < 30; ++k) {

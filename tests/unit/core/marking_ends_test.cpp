@@ -18,7 +18,8 @@ struct Frame6 {
       {{3.0, 5.0}, {30.0, 5.0}},                 // L0 solid: both ends on the extent (cut)
       {{10.0, -1.75}, {13.0, -1.75}},            // L1 dash: both ends inside
       {{3.5, 0.0}, {6.5, 0.0}},                  // L2 dash: front x 3.5 < 4 (cut), back inside
-      {{20.0, 0.0}, {20.5, 0.0}},                // L3 dash: 0.5 m < min_polyline_length_m
+      {{20.0, 0.6}, {20.5, 0.6}},                // L3 dash: 0.5 m < min_polyline_length_m
+                                                 // (0.6 m beside L2's line: L2 does not face it)
       {{15.0, 1.0}, {18.0, 1.0}},                // L4 Unknown type
       {{22.0, -4.2}, {24.0, -4.2}, {26.0, -2.2}},  // L5 solid: front |y| 4.2 > 4 (cut)
       {{12.0, 2.0}}};                            // L6: a single point, no ends
@@ -63,7 +64,7 @@ TEST(DetectedEnds, MarginAndLengthThresholdsAndDisabled) {
   cfg.edge_margin_m = 0.4;  // 3.4 < x < 29.6, |y| < 4.6: L2 front (3.5) and L5 front (4.2) count
   EXPECT_EQ(detectedEnds(f.lines, f.types, cfg).size(), 6U);
   cfg.edge_margin_m = 1.0;
-  cfg.min_polyline_length_m = 0.4;  // L3 (0.5 m, at x 20-20.5, y 0) now gives both ends
+  cfg.min_polyline_length_m = 0.4;  // L3 (0.5 m, at x 20-20.5, y 0.6) now gives both ends
   EXPECT_EQ(detectedEnds(f.lines, f.types, cfg).size(), 6U);
   cfg.min_polyline_length_m = 3.5;  // L1, L2 (3 m) too short; L5 (2 + 2.83 m) remains
   EXPECT_EQ(detectedEnds(f.lines, f.types, cfg).size(), 1U);
@@ -157,6 +158,107 @@ TEST(MatchEnds, ASecondCandidateWithinTheMarginIsAmbiguous) {
   MarkingEndConfig narrow;
   narrow.ambiguity_margin_m = 0.2;  // 0.8 >= 0.5 + 0.2: A again
   EXPECT_EQ(matchEnds({kFront}, kPose, *twoDashes(0.8), narrow).size(), 1U);
+}
+
+
+// Occlusions. The frame's extent is set by two solid lines at y = ±5 from x = 3 to 30
+// (their ends are view cuts); everything below lies on the dashed line y = -1.75.
+std::vector<Polyline2> withFrame(std::vector<Polyline2> lines) {
+  lines.insert(lines.begin(), {{{3.0, 5.0}, {30.0, 5.0}}, {{3.0, -5.0}, {30.0, -5.0}}});
+  return lines;
+}
+std::vector<MarkingType> typesFor(const std::vector<Polyline2>& lines) {
+  std::vector<MarkingType> t(lines.size(), MarkingType::Dashed);
+  t[0] = t[1] = MarkingType::Solid;
+  return t;
+}
+Polyline2 piece(double x0, double x1, double y = -1.75) { return {{x0, y}, {x1, y}}; }
+
+TEST(DetectedEnds, CollinearPiecesAcrossAGapFaceEachOther) {
+  // Pieces [10, 12] and [20, 22]: 12 (outward +x) faces 20 (outward -x) 8 m ahead, on the
+  // line. A piece 0.5 m beside the line ([14, 16] at y = -1.25) does not face anything.
+  const auto lines = withFrame({piece(10.0, 12.0), piece(20.0, 22.0), piece(14.0, 16.0, -1.25)});
+  const std::vector<MarkingEnd> ends = detectedEnds(lines, typesFor(lines), MarkingEndConfig{});
+  ASSERT_EQ(ends.size(), 6U);
+  EXPECT_EQ(ends[0].facing, kNoFacingEnd);  // 10: nothing behind it
+  EXPECT_EQ(ends[1].facing, 2U);            // 12 -> 20
+  EXPECT_EQ(ends[2].facing, 1U);            // 20 -> 12
+  EXPECT_EQ(ends[3].facing, kNoFacingEnd);  // 22
+  EXPECT_EQ(ends[4].facing, kNoFacingEnd);  // 14 at y = -1.25: 0.5 m off the line (> 0.3)
+  EXPECT_EQ(ends[5].facing, kNoFacingEnd);
+  MarkingEndConfig short_gap;
+  short_gap.continuation_max_gap_m = 7.0;  // 8 m apart: not a continuation any more
+  for (const MarkingEnd& e : detectedEnds(lines, typesFor(lines), short_gap))
+    EXPECT_EQ(e.facing, kNoFacingEnd);
+}
+
+TEST(DetectedEnds, AnEndFacingAnUnusablePieceIsDropped) {
+  // [10, 14.5] and the 0.5 m sliver [15.5, 16] (shorter than min_polyline_length_m): the end
+  // at 14.5 cannot be checked against the gap after it, so it is not used; 10 is.
+  auto lines = withFrame({piece(10.0, 14.5), piece(15.5, 16.0)});
+  std::vector<MarkingEnd> ends = detectedEnds(lines, typesFor(lines), MarkingEndConfig{});
+  ASSERT_EQ(ends.size(), 1U);
+  expectEnd(ends[0], {10.0, -1.75}, {-1.0, 0.0}, MarkingType::Dashed);
+  // The same with an untyped second piece of usable length.
+  lines = withFrame({piece(10.0, 14.5), piece(15.5, 18.0)});
+  std::vector<MarkingType> types = typesFor(lines);
+  types[3] = MarkingType::Unknown;
+  ends = detectedEnds(lines, types, MarkingEndConfig{});
+  ASSERT_EQ(ends.size(), 1U);
+  EXPECT_NEAR(ends[0].position.x(), 10.0, 1e-12);
+}
+
+TEST(DetectedEnds, ADashPartlyOutsideTheViewGivesOnlyItsInnerEnd) {
+  // [27, 30] runs to the far edge (x 30 = max x): only 27 is an end. A line from (12, -2.5)
+  // to (14, -5) reaches the lateral extent |y| = 5: only (12, -2.5) is an end.
+  const auto lines = withFrame({piece(27.0, 30.0), {{12.0, -2.5}, {14.0, -5.0}}});
+  const std::vector<MarkingEnd> ends = detectedEnds(lines, typesFor(lines), MarkingEndConfig{});
+  ASSERT_EQ(ends.size(), 2U);
+  EXPECT_NEAR((ends[0].position - Eigen::Vector2d(27.0, -1.75)).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((ends[1].position - Eigen::Vector2d(12.0, -2.5)).norm(), 0.0, 1e-12);
+}
+
+// Vehicle at the origin; map dashes on y = -1.75.
+const Pose2 kOrigin{0.0, 0.0, 0.0};
+
+TEST(MatchEnds, AnOcclusionGapThatTheMapDoesNotHaveIsNotUsed) {
+  // Map dashes [10, 13] and [19, 22] (3 m dashes, 6 m gap). An occlusion hides [12, 20]:
+  // pieces [10, 12] and [20, 22]. Alone, the cut ends 12 and 20 would match the map ends 13
+  // and 19 (1 m away, inside match_radius_m). Across the gap: detected 8 m, map 6 m,
+  // |8 - 6| > gap_tolerance_m 0.5 -> neither is used; the true ends 10 and 22 are.
+  const auto map = LaneMap::build({dash(1, {10.0, -1.75}, {13.0, -1.75}), dash(2, {19.0, -1.75}, {22.0, -1.75})});
+  const auto lines = withFrame({piece(10.0, 12.0), piece(20.0, 22.0)});
+  const std::vector<MarkingEnd> ends = detectedEnds(lines, typesFor(lines), MarkingEndConfig{});
+  ASSERT_EQ(ends.size(), 4U);
+  const std::vector<EndMatch> m = matchEnds(ends, kOrigin, *map, MarkingEndConfig{});
+  ASSERT_EQ(m.size(), 2U);
+  EXPECT_NEAR((m[0].landmark - Eigen::Vector2d(10.0, -1.75)).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((m[1].landmark - Eigen::Vector2d(22.0, -1.75)).norm(), 0.0, 1e-12);
+  // Without the pair (each end on its own, as before): all four match.
+  std::vector<MarkingEnd> alone = ends;
+  for (MarkingEnd& e : alone) e.facing = kNoFacingEnd;
+  EXPECT_EQ(matchEnds(alone, kOrigin, *map, MarkingEndConfig{}).size(), 4U);
+}
+
+TEST(MatchEnds, AGapAsLongAsTheMapsIsUsed) {
+  // Map dashes [10, 13], [18, 21], [26, 29]; the middle one is missed by the detector:
+  // pieces [10, 13] and [26, 29] face each other across 13 m, and the map's ends 13 and 26
+  // are 13 m apart too: all four ends are used.
+  const auto map = LaneMap::build({dash(1, {10.0, -1.75}, {13.0, -1.75}), dash(2, {18.0, -1.75}, {21.0, -1.75}),
+                                   dash(3, {26.0, -1.75}, {29.0, -1.75})});
+  auto lines = withFrame({piece(10.0, 13.0), piece(26.0, 28.5)});
+  const std::vector<MarkingEnd> ends = detectedEnds(lines, typesFor(lines), MarkingEndConfig{});
+  ASSERT_EQ(ends.size(), 4U);
+  EXPECT_EQ(ends[1].facing, 2U);
+  // 28.5 is 0.5 m short of the map's 29 (matched within the radius); the gap is exact.
+  EXPECT_EQ(matchEnds(ends, kOrigin, *map, MarkingEndConfig{}).size(), 4U);
+  // A tolerance below the 0.3 m the detected gap is off by drops the pair.
+  lines = withFrame({piece(10.0, 13.0), piece(26.3, 28.5)});
+  const std::vector<MarkingEnd> off = detectedEnds(lines, typesFor(lines), MarkingEndConfig{});
+  MarkingEndConfig strict;
+  strict.gap_tolerance_m = 0.2;
+  EXPECT_EQ(matchEnds(off, kOrigin, *map, strict).size(), 2U);
+  EXPECT_EQ(matchEnds(off, kOrigin, *map, MarkingEndConfig{}).size(), 4U);
 }
 
 }  // namespace

@@ -4,7 +4,10 @@
 
 #include <Eigen/Dense>
 
-#include <random>
+#include <cmath>
+
+#include "lanegeo/core/gnc_tls.hpp"
+#include "lanegeo/core/random.hpp"
 
 namespace lanegeo::core {
 namespace {
@@ -15,12 +18,12 @@ namespace {
 Pose2 truthAt(int k) { return expSE2({1.0 * k, 0.0, 0.02 * k}); }
 const Pose2 kOffset{1.0, -0.5, 0.02};
 
-std::vector<GraphLandmark> perfectLandmarks(const Pose2& truth, std::mt19937_64& rng) {
-  std::uniform_real_distribution<double> ux(3.0, 30.0), uy(-10.0, 10.0);
+std::vector<GraphLandmark> perfectLandmarks(const Pose2& truth, Xoshiro256ss& rng) {
   std::vector<GraphLandmark> out;
   for (int k = 0; k < 20; ++k) {
     GraphLandmark lm;
-    lm.detection = Eigen::Vector2d(ux(rng), uy(rng));
+    const double x = uniformReal(rng, 3.0, 30.0);
+    lm.detection = Eigen::Vector2d(x, uniformReal(rng, -10.0, 10.0));
     lm.landmark = truth.transform(lm.detection);
     lm.covariance = Eigen::Matrix2d::Identity() * 0.05 * 0.05;
     out.push_back(lm);
@@ -39,15 +42,31 @@ WindowGraphConfig pointConfig(std::size_t n) {
 
 TEST(WindowGraph, RecoversKnownTrajectoryFromPerfectAssociations) {
   WindowGraph g(pointConfig(10));
-  std::mt19937_64 rng(2);
+  Xoshiro256ss rng(2);
   for (int k = 0; k < 25; ++k) {
     const Pose2 odo = kOffset.compose(truthAt(k));
-    g.addFrame(0.1 * k, odo, odo, perfectLandmarks(truthAt(k), rng));
+    const std::vector<GraphLandmark> lms = perfectLandmarks(truthAt(k), rng);
+    g.addFrame(0.1 * k, odo, odo, lms);
     const GraphSolveSummary s = g.solve();
     ASSERT_TRUE(s.usable);
     EXPECT_EQ(s.landmark_residuals, 20U * std::min<std::size_t>(k + 1, 10));
     const Pose2 err = truthAt(k).between(g.newestPose());
-    EXPECT_LT(err.translation().norm(), 1e-3) << "frame " << k;
+    if (k == 0) {
+      // Alone, the first frame is pulled towards its odometry pose (kOffset away) by its
+      // priors (σ 3 m / 0.02 rad and the absolute 75 m / 0.2 rad): to first order the
+      // error is (H_lm + H_p)⁻¹ H_p δ, H_lm = Σ JᵀJ / σ², J = [I, (-d_y, d_x)ᵀ] at the truth.
+      Eigen::Matrix3d h_lm = Eigen::Matrix3d::Zero();
+      for (const GraphLandmark& lm : lms) {
+        Eigen::Matrix<double, 2, 3> j;
+        j << 1.0, 0.0, -lm.detection.y(), 0.0, 1.0, lm.detection.x();
+        h_lm += j.transpose() * j / (0.05 * 0.05);
+      }
+      const Eigen::Matrix3d h_p =
+          Eigen::Vector3d(1.0 / 9.0 + 1.0 / 5625.0, 1.0 / 9.0 + 1.0 / 5625.0, 1.0 / 0.0004 + 1.0 / 0.04).asDiagonal();
+      const Eigen::Vector3d predicted = (h_lm + h_p).ldlt().solve(h_p * toVector(kOffset));
+      EXPECT_LT((toVector(g.newestPose()) - predicted).norm(), 1e-5) << predicted.transpose();
+    }
+    EXPECT_LT(err.translation().norm(), k == 0 ? 2e-3 : 1e-3) << "frame " << k;
     EXPECT_LT(std::abs(err.yaw), 1e-4) << "frame " << k;
   }
   EXPECT_EQ(g.size(), 10U);
@@ -62,7 +81,7 @@ TEST(WindowGraph, MarginalisedPriorKeepsTheEstimateWhenFramesLeave) {
   // off in absolute terms: if the information of the first frames vanished at the window
   // boundary, the estimate would jump towards the odometry.
   WindowGraph g(pointConfig(5));
-  std::mt19937_64 rng(4);
+  Xoshiro256ss rng(4);
   Pose2 previous_error;
   for (int k = 0; k < 15; ++k) {
     const Pose2 odo = kOffset.compose(truthAt(k));
@@ -90,23 +109,6 @@ TEST(WindowGraph, ApplyCorrectionMovesEveryPose) {
   EXPECT_NEAR(after.x, expected.x, 1e-12);
   EXPECT_NEAR(after.y, expected.y, 1e-12);
   EXPECT_NEAR(after.yaw, expected.yaw, 1e-12);
-}
-
-TEST(WindowGraph, GncRejectsAGrossOutlierLandmark) {
-  WindowGraphConfig cfg = pointConfig(5);
-  cfg.robust_loss = RobustLoss::GncTls;
-  WindowGraph g(cfg);
-  std::mt19937_64 rng(8);
-  std::vector<GraphLandmark> lms = perfectLandmarks(truthAt(0), rng);
-  for (int k = 0; k < 4; ++k) {  // 4 of 24 associations 3 m off
-    GraphLandmark bad = lms[static_cast<std::size_t>(k)];
-    bad.landmark += Eigen::Vector2d(0.0, 3.0);
-    lms.push_back(bad);
-  }
-  g.addFrame(0.0, truthAt(0), truthAt(0), lms);
-  const GraphSolveSummary s = g.solve();
-  EXPECT_GE(s.gnc_outer_iterations, 1U);
-  EXPECT_LT(truthAt(0).between(g.newestPose()).translation().norm(), 0.01);
 }
 
 TEST(WindowGraph, PointToPointLandmarkFixesTheAlongTrackCoordinate) {
@@ -154,6 +156,89 @@ TEST(WindowGraph, PointToPointLandmarkFixesTheAlongTrackCoordinate) {
   const Pose2 line_only = solveWithEnd(false);
   EXPECT_NEAR(line_only.x, 0.0, 1e-6);
   EXPECT_NEAR(line_only.y, 0.0, 1e-6);
+}
+
+
+TEST(GncSchedule, StagesUntilTheFinalMu) {
+  // ⌈log(2 / 1) / log 1.4⌉ = ⌈2.06⌉ = 3 stages: μ = 1, 1.4, 1.96 (< 2), then μ = 2.744 > 2.
+  EXPECT_EQ(gncScheduleStages(1.0, 2.0, 1.4), 3U);
+  EXPECT_EQ(gncScheduleStages(0.01, 100.0, 10.0), 4U);  // 0.01, 0.1, 1, 10
+  EXPECT_EQ(gncScheduleStages(5.0, 2.0, 1.4), 0U);      // already past the final μ
+  EXPECT_EQ(gncScheduleStages(INFINITY, 2.0, 1.4), 0U);
+  EXPECT_EQ(gncScheduleStages(1e-300, 1e300, 1.4), kGncMaxStages);
+}
+
+TEST(WindowGraph, GncWeightsEndBinaryWithPlantedOutliers) {
+  // 20 exact landmarks, 5 outliers 2 m off (40 σ), and one landmark 0.145 m off (2.9 σ, just
+  // inside c̄ = 3 σ). Its weight is 1 only once μ ≥ 2.9² / (3² - 2.9²) = 14.3, which the
+  // schedule reaches from μ₀ ≈ 9 / (2 · 1600) ≈ 0.003 after about 25 stages of ×1.4 (8 did
+  // not): at the end every weight is exactly 0 or 1 and the pose is the inliers' one.
+  WindowGraphConfig cfg = pointConfig(5);
+  cfg.robust_loss = RobustLoss::GncTls;
+  WindowGraph g(cfg);
+  Xoshiro256ss rng(8);
+  std::vector<GraphLandmark> lms = perfectLandmarks(truthAt(0), rng);
+  for (std::size_t k = 0; k < 5; ++k) {
+    GraphLandmark bad = lms[k];
+    bad.landmark += Eigen::Vector2d(0.0, 2.0);
+    lms.push_back(bad);
+  }
+  GraphLandmark marginal = lms[6];
+  marginal.landmark += Eigen::Vector2d(0.145, 0.0);
+  lms.push_back(marginal);
+  g.addFrame(0.0, truthAt(0), truthAt(0), lms);
+  const GraphSolveSummary s = g.solve();
+  ASSERT_TRUE(s.usable);
+  EXPECT_GT(s.gnc_outer_iterations, 8U);
+  EXPECT_LE(s.gnc_outer_iterations, kGncMaxStages + 1);
+  const std::vector<GraphLandmark>& w = g.landmarksOf(0);
+  ASSERT_EQ(w.size(), 26U);
+  for (std::size_t k = 0; k < 20; ++k) EXPECT_EQ(w[k].gnc_weight, 1.0) << k;
+  for (std::size_t k = 20; k < 25; ++k) EXPECT_EQ(w[k].gnc_weight, 0.0) << k;
+  EXPECT_EQ(w[25].gnc_weight, 1.0);
+  EXPECT_LT(truthAt(0).between(g.newestPose()).translation().norm(), 0.01);
+}
+
+/// One frame at the origin: 10 point-to-line landmarks on y = 0 (they fix y and yaw, not
+/// x), four marking ends saying x = 2 and one wrong end saying x = 3.5 (σ 5 cm each).
+Pose2 solveWithWrongEnd(double end_cauchy_scale_sigma) {
+  WindowGraphConfig cfg;
+  cfg.window_frames = 5;
+  cfg.max_iterations = 50;
+  cfg.max_solver_time_s = 1.0;
+  cfg.end_cauchy_scale_sigma = end_cauchy_scale_sigma;
+  WindowGraph g(cfg);
+  std::vector<GraphLandmark> lms;
+  for (int k = 1; k <= 10; ++k) {
+    GraphLandmark lm;
+    lm.detection = Eigen::Vector2d(3.0 * k, 0.0);
+    lm.landmark = Eigen::Vector2d(3.0 * k + 5.0, 0.0);
+    lm.covariance = Eigen::Matrix2d::Identity() * 0.05 * 0.05;
+    lms.push_back(lm);
+  }
+  for (int k = 0; k < 5; ++k) {
+    GraphLandmark end;
+    end.detection = Eigen::Vector2d(10.0 + 3.0 * k, 0.0);
+    end.landmark = end.detection + Eigen::Vector2d(k == 4 ? 3.5 : 2.0, 0.0);
+    end.covariance = Eigen::Matrix2d::Identity() * 0.05 * 0.05;
+    end.point_to_point = true;
+    lms.push_back(end);
+  }
+  const Pose2 origin{0.0, 0.0, 0.0};
+  g.addFrame(0.0, origin, origin, lms);
+  EXPECT_TRUE(g.solve().usable);
+  return g.newestPose();
+}
+
+TEST(WindowGraph, CauchyLossOnEndsKeepsOneWrongEndFromMovingThePose) {
+  // No loss: x = mean of the ends = (4 · 2 + 3.5) / 5 = 2.3 (the prior's 1/9 against 5 · 400
+  // moves it by 1e-4). Cauchy of scale a = 3 σ: at x ≈ 2 the wrong end (30 σ) has weight
+  // 1 / (1 + 30² / 3²) ≈ 0.0099, so x - 2 ≈ 0.0099 · 1.5 / 4.0099 ≈ 0.0037 m.
+  const Pose2 plain = solveWithWrongEnd(0.0);
+  EXPECT_NEAR(plain.x, 2.3, 0.002);
+  const Pose2 robust = solveWithWrongEnd(3.0);
+  EXPECT_NEAR(robust.x, 2.0037, 0.001);
+  EXPECT_NEAR(robust.y, 0.0, 1e-6);
 }
 
 }  // namespace

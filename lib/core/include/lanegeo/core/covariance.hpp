@@ -11,6 +11,11 @@
 //           x_d sinθ + y_d cosθ is x_d cosθ - y_d sinθ, which is what is used here and
 //           what the finite-difference test checks.)
 //   Eq. 12: Σ_ik = J Σ_i Jᵀ, and Ω_ik = Σ_ik⁻¹ after adding the detector noise σ_d² I.
+//   World frame: ΔT = (Δx, Δy, Δθ) is a correction in the frame of the predicted pose
+//           x̄ = (t̄, θ̄) (Eq. 9's sensor frame), so the detection lands at
+//           w = t̄ + R(θ̄) f(d) with f of Eq. 10 at ΔT: ∂w/∂ΔT = R(θ̄) J and
+//           Σ_ik(world) = R(θ̄) J Σ_i Jᵀ R(θ̄)ᵀ + σ_d² I. The rotation is θ̄'s, not the
+//           corrected θ̄ + Δθ: J already holds the Δθ part (evaluated at θ = Δθ).
 #pragma once
 
 #include <Eigen/Core>
@@ -55,5 +60,12 @@ Eigen::Matrix<double, 2, 3> detectionJacobian(const Eigen::Vector2d& d, double t
 /// Eq. 12 plus detector noise: J Σ Jᵀ + σ_d² I (sensor frame, m²).
 Eigen::Matrix2d propagateCovariance(const Eigen::Vector2d& d, double theta,
                                     const Eigen::Matrix3d& sigma_i, double detection_sigma_m);
+
+/// Σ_ik in the world frame (m²) of detection d (sensor frame, m) when the predicted pose has
+/// yaw `predicted_yaw` (rad) and the association's correction is `correction` (ΔT in the
+/// predicted pose's frame, Σ_i its covariance): R(θ̄) (J Σ_i Jᵀ) R(θ̄)ᵀ + σ_d² I, J at Δθ.
+Eigen::Matrix2d worldLandmarkCovariance(double predicted_yaw, const Pose2& correction,
+                                        const Eigen::Vector2d& d, const Eigen::Matrix3d& sigma_i,
+                                        double detection_sigma_m);
 
 }  // namespace lanegeo::core

@@ -20,10 +20,10 @@
 #pragma once
 
 #include <cstdint>
-#include <random>
 #include <vector>
 
 #include "lanegeo/core/local_map.hpp"
+#include "lanegeo/core/random.hpp"
 #include "lanegeo/core/search_area.hpp"
 #include "lanegeo/core/se2.hpp"
 
@@ -72,7 +72,7 @@ struct DcSacResult {
 /// `detections`: DA-LMR points in the vehicle frame. `rng`: the caller's seeded engine.
 DcSacResult runDcSac(const std::vector<DalmrPoint>& detections, const LocalMap& local_map,
                      const Pose2& predicted, const SearchArea& area, const DcSacConfig& config,
-                     std::mt19937_64& rng);
+                     Xoshiro256ss& rng);
 
 /// NN radius association of all detection points under world pose `pose` (used by DC-SAC
 /// for its final associations and by Φ = 0).

@@ -24,6 +24,23 @@ struct LaneMapConfig {
   double max_dash_length_m = 15.0;             // longer Dashed markings are whole dashed lines (m)
 };
 
+/// Field-by-field equality (every field: the static_assert fails when one is added).
+inline bool operator==(const LaneMapConfig& a, const LaneMapConfig& b) {
+  static_assert(sizeof(LaneMapConfig) == sizeof(DalmrConfig) + 3 * sizeof(double) + sizeof(std::size_t),
+                "LaneMapConfig changed: compare the new field here");
+  return a.dalmr.resample_step_m == b.dalmr.resample_step_m &&
+         a.dalmr.delta_angle_weight_m_per_rad == b.dalmr.delta_angle_weight_m_per_rad &&
+         a.min_segment_m == b.min_segment_m && a.max_points_per_marking == b.max_points_per_marking &&
+         a.end_join_radius_m == b.end_join_radius_m && a.max_dash_length_m == b.max_dash_length_m;
+}
+inline bool operator!=(const LaneMapConfig& a, const LaneMapConfig& b) { return !(a == b); }
+
+/// Checks every field; throws std::invalid_argument "<context>: <prefix><field> must ...".
+/// The one validator of the map section, used by LaneMap ("LaneMap", "") and by
+/// validateConfig ("LocalizerConfig", "map.").
+void validateLaneMapConfig(const LaneMapConfig& config, const std::string& context,
+                           const std::string& prefix);
+
 /// One map marking as stored: id, type and its range of DA-LMR points.
 struct MapMarkingInfo {
   std::uint64_t id = 0;

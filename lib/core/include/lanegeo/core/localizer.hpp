@@ -34,7 +34,6 @@
 
 #include <cstdint>
 #include <memory>
-#include <random>
 
 #include "lanegeo/core/covariance.hpp"
 #include "lanegeo/core/estimate.hpp"
@@ -42,6 +41,7 @@
 #include "lanegeo/core/local_map.hpp"
 #include "lanegeo/core/localizer_config.hpp"
 #include "lanegeo/core/marking.hpp"
+#include "lanegeo/core/random.hpp"
 #include "lanegeo/core/window_graph.hpp"
 
 namespace lanegeo::core {
@@ -73,7 +73,7 @@ class Localizer {
 
   LocalizerConfig config_;
   std::uint64_t seed_;
-  std::mt19937_64 rng_;
+  Xoshiro256ss rng_;  // portable (random.hpp): same stream on every standard library
   std::shared_ptr<const LaneMap> map_;
   LocalMap local_map_;
   CorrectionWindow corrections_;

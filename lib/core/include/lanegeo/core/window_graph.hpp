@@ -6,6 +6,14 @@
 // the window boundary. Every frame also has a weak absolute prior at its odometry pose
 // (see absolute_prior_sigma_xy_m). The very first frame's prior is the odometry pose with the
 // odometry's global uncertainty (it anchors the gauge until landmarks do).
+//
+// Robust losses. The DC-SAC associations get the preset's `robust_loss` (none for the full
+// method: DC-SAC has already rejected the outliers). A marking end (point_to_point, see
+// marking_ends.hpp) gets a Cauchy loss in every preset, ρ(s) = a² log(1 + s / a²) on the
+// squared whitened residual s, a = end_cauchy_scale_sigma: an end can be wrong in ways the
+// frame cannot tell (an occlusion cut near a map end of the same direction), and one
+// wrong end among the few of a window would otherwise pull the along-track position by its
+// full share. GNC-TLS weights the associations only; the ends keep their own loss.
 #pragma once
 
 #include <Eigen/Core>
@@ -50,8 +58,14 @@ struct WindowGraphConfig {
   double huber_delta_sigma = 2.0;              // Huber threshold (whitened units)
   double dcs_phi = 1.0;                        // DCS Φ (whitened squared units)
   double gnc_noise_bound_sigma = 3.0;          // GNC-TLS c̄ (whitened units)
-  std::size_t gnc_max_outer_iterations = 8;
+  // GNC schedule (gnc_tls.hpp): μ ← μ · gnc_mu_factor from μ₀ until gnc_final_mu, then TLS
+  // itself; the number of stages follows from μ₀ (bounded by kGncMaxStages). 100: the
+  // surrogate differs from TLS only for residuals within ±1 % of c̄².
+  double gnc_final_mu = 100.0;
   double gnc_mu_factor = 1.4;                  // μ ← μ · factor per outer iteration
+  // Cauchy scale of the marking-end landmarks (whitened units, every preset); ≤ 0: no loss.
+  // 3: an end 3 σ off keeps half its weight, one 30 σ off 1 %.
+  double end_cauchy_scale_sigma = 3.0;
   int max_iterations = 6;                      // Ceres iterations per solve
   // Ceres time limit per solve (s): a safety net; max_iterations is the working bound, so
   // the solution does not depend on the machine's load.
@@ -65,7 +79,8 @@ struct GraphLandmark {
   Eigen::Vector2d normal = Eigen::Vector2d::UnitY();    // marking normal, world (unit)
   Eigen::Matrix2d covariance = Eigen::Matrix2d::Identity() * 0.01;  // Σ_ik, world (m²)
   double gnc_weight = 1.0;                               // GNC-TLS weight, [0, 1]
-  bool point_to_point = false;  // Eq. 1 as written even when point_to_line (a marking end)
+  bool point_to_point = false;  // a marking end: Eq. 1 as written even when point_to_line,
+                                // with the end's Cauchy loss
 };
 
 struct GraphSolveSummary {
@@ -88,6 +103,8 @@ class WindowGraph {
 
   Pose2 newestPose() const;
   Pose2 pose(std::size_t k) const;  // 0 = oldest
+  /// The landmarks of frame k (0 = oldest) with their current GNC weights.
+  const std::vector<GraphLandmark>& landmarksOf(std::size_t k) const { return frames_[k].landmarks; }
   Eigen::Matrix3d newestCovariance() const { return newest_covariance_; }
   std::size_t size() const { return frames_.size(); }
   /// Moves every pose and the prior mean by the world transform `correction` (left

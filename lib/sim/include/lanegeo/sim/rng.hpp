@@ -1,7 +1,8 @@
 // The simulator's random numbers: one seeded engine per independent stream.
 // std::mt19937_64 is fully specified by the standard; the uniform and normal draws below are
-// written out (instead of std::*_distribution, whose algorithms are implementation-defined)
-// so that the same seed gives bit-identical drives on every standard library.
+// lib/core's portable distributions (lanegeo/core/random.hpp, instead of
+// std::*_distribution, whose algorithms are implementation-defined) so that the same seed
+// gives bit-identical drives on every standard library.
 #pragma once
 
 #include <cstdint>

@@ -197,41 +197,61 @@ GraphSolveSummary WindowGraph::solve() {
   if (config_.robust_loss != RobustLoss::GncTls) {
     s.final_cost = solveOnce(&s.iterations, &s.usable);
   } else {
-    // GNC-TLS (gnc_tls.hpp): μ runs from gncInitialMu up by gnc_mu_factor to gnc_final_mu,
-    // then one last stage with the TLS weights themselves (μ = ∞, binary). It stops earlier
-    // once every weight is binary: those are then the TLS weights at the current estimate.
-    // Marking ends keep weight 1 (they have their own loss, see landmarkLoss).
-    for (Frame& f : frames_)
-      for (GraphLandmark& lm : f.landmarks) lm.gnc_weight = 1.0;
-    const double c2 = config_.gnc_noise_bound_sigma * config_.gnc_noise_bound_sigma;
-    s.final_cost = solveOnce(&s.iterations, &s.usable);  // non-robust start (μ → 0 limit)
-    double max_r2 = 0.0;
-    for (const Frame& f : frames_)
-      for (const GraphLandmark& lm : f.landmarks)
-        if (!lm.point_to_point)
-          max_r2 = std::max(max_r2, landmarkResidualSq(lm, config_.point_to_line, f.x.data()));
-    double mu = gncInitialMu(max_r2, c2);
-    // Every residual already below c̄ (μ₀ = ∞): all weights stay 1, the start is the answer.
-    const std::size_t stages =
-        std::isfinite(mu) ? gncScheduleStages(mu, config_.gnc_final_mu, config_.gnc_mu_factor) + 1 : 0;
-    for (std::size_t stage = 0; stage < stages; ++stage) {  // bounded by the schedule
-      if (stage + 1 == stages) mu = INFINITY;               // after the final μ: TLS
-      double undecided = 0.0;  // Σ w (1 - w): 0 when every weight is binary
-      for (Frame& f : frames_)
-        for (GraphLandmark& lm : f.landmarks) {
-          if (lm.point_to_point) continue;
-          lm.gnc_weight =
-              gncTlsWeight(landmarkResidualSq(lm, config_.point_to_line, f.x.data()), c2, mu);
-          undecided += lm.gnc_weight * (1.0 - lm.gnc_weight);
-        }
-      s.final_cost = solveOnce(&s.iterations, &s.usable);
-      ++s.gnc_outer_iterations;
-      if (undecided < 1e-9) break;
-      mu *= config_.gnc_mu_factor;
-    }
+    solveGnc(s);
   }
   updateCovariance();
   return s;
+}
+
+void WindowGraph::solveGnc(GraphSolveSummary& s) {
+  // GNC-TLS (gnc_tls.hpp): μ runs from gncInitialMu up by gnc_mu_factor to gnc_final_mu,
+  // then one last stage with the TLS weights themselves (μ = ∞, binary). It stops earlier
+  // once every weight is binary: those are then the TLS weights at the current estimate.
+  // A stage whose weights differ by less than kGncResolveWeightChange from those of the last
+  // solve keeps that solve's estimate (the solution is a smooth function of the weights; the
+  // many stages where only a few weights creep would otherwise each cost a full solve).
+  // Marking ends keep weight 1 (they have their own loss, see landmarkLoss).
+  constexpr double kGncResolveWeightChange = 0.02;
+  std::vector<double> solved;  // weights of the last solve, in landmark order
+  for (Frame& f : frames_)
+    for (GraphLandmark& lm : f.landmarks) {
+      lm.gnc_weight = 1.0;
+      solved.push_back(1.0);
+    }
+  const double c2 = config_.gnc_noise_bound_sigma * config_.gnc_noise_bound_sigma;
+  s.final_cost = solveOnce(&s.iterations, &s.usable);  // non-robust start (μ → 0 limit)
+  double max_r2 = 0.0;
+  for (const Frame& f : frames_)
+    for (const GraphLandmark& lm : f.landmarks)
+      if (!lm.point_to_point)
+        max_r2 = std::max(max_r2, landmarkResidualSq(lm, config_.point_to_line, f.x.data()));
+  double mu = gncInitialMu(max_r2, c2);
+  // Every residual already below c̄ (μ₀ = ∞): all weights stay 1, the start is the answer.
+  const std::size_t stages =
+      std::isfinite(mu) ? gncScheduleStages(mu, config_.gnc_final_mu, config_.gnc_mu_factor) + 1 : 0;
+  for (std::size_t stage = 0; stage < stages; ++stage) {  // bounded by the schedule
+    if (stage + 1 == stages) mu = INFINITY;               // after the final μ: TLS
+    double undecided = 0.0;  // Σ w (1 - w): 0 when every weight is binary
+    double change = 0.0;     // max |w - w_solved|
+    std::size_t i = 0;
+    for (Frame& f : frames_)
+      for (GraphLandmark& lm : f.landmarks) {
+        const std::size_t k = i++;
+        if (lm.point_to_point) continue;
+        lm.gnc_weight = gncTlsWeight(landmarkResidualSq(lm, config_.point_to_line, f.x.data()), c2, mu);
+        undecided += lm.gnc_weight * (1.0 - lm.gnc_weight);
+        change = std::max(change, std::abs(lm.gnc_weight - solved[k]));
+      }
+    ++s.gnc_outer_iterations;
+    if (change >= kGncResolveWeightChange || (stage + 1 == stages && change > 0.0)) {
+      s.final_cost = solveOnce(&s.iterations, &s.usable);
+      i = 0;
+      for (const Frame& f : frames_)
+        for (const GraphLandmark& lm : f.landmarks) solved[i++] = lm.gnc_weight;
+    }
+    if (undecided < 1e-9) break;
+    mu *= config_.gnc_mu_factor;
+  }
 }
 
 void WindowGraph::updateCovariance() {

@@ -122,6 +122,7 @@ class WindowGraph {
   };
   void marginalizeOldest();
   double solveOnce(int* iterations, bool* usable);
+  void solveGnc(GraphSolveSummary& summary);
   void addWindowFactors(ceres::Problem& problem);
   void updateCovariance();
 

@@ -20,8 +20,8 @@ void validateStateConfig(const StateConfig& c) {
   require(c.lost_after_frames > c.degrade_after_frames,
           "lost_after_frames must exceed state.degrade_after_frames");
   require(c.recover_after_frames >= 1, "recover_after_frames must be >= 1");
-  require(std::isfinite(c.lost_search_scale) && c.lost_search_scale > 0.0,
-          "lost_search_scale must be > 0");
+  require(std::isfinite(c.lost_search_scale) && c.lost_search_scale >= 1.0,
+          "lost_search_scale must be >= 1");
 }
 
 bool enoughAssociations(std::size_t associations, std::size_t detection_points,

@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <random>
 
 #include "core_test_scenes.hpp"
 #include "lanegeo/core/localizer.hpp"
@@ -38,8 +37,7 @@ struct Drive {
 template <class Bias>
 Drive run(Localizer& loc, const std::vector<MapMarking>& map, int frames, Bias bias,
           double keep_points = 1.0) {
-  std::mt19937_64 rng(11);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
+  Xoshiro256ss rng(11);
   Drive d;
   for (int k = 0; k < frames; ++k) {
     const Pose2 truth{-400.0 + 1.0 * k, -1.75, 0.0};
@@ -48,7 +46,7 @@ Drive run(Localizer& loc, const std::vector<MapMarking>& map, int frames, Bias b
     f.stamp = 0.1 * k;
     f.prior = Pose2{truth.x + b.x, truth.y + b.y, normalizeAngle(truth.yaw + b.yaw)};
     for (DetectedMarking& m : test::detect(map, truth, 0.05, rng))
-      if (u(rng) < keep_points) f.markings.push_back(std::move(m));
+      if (uniformReal(rng, 0.0, 1.0) < keep_points) f.markings.push_back(std::move(m));
     d.truth.push_back(truth);
     d.estimates.push_back(loc.process(f));
   }

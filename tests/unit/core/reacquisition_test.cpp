@@ -2,7 +2,6 @@
 
 #include <gtest/gtest.h>
 
-#include <random>
 
 #include "core_test_scenes.hpp"
 #include "lanegeo/core/da_lmr.hpp"
@@ -17,7 +16,7 @@ using test::line;
 /// last pose (the vehicle's current frame) as DA-LMR points.
 std::vector<DalmrPoint> stackedView(const std::vector<MapMarking>& map, const std::vector<Pose2>& poses,
                                     double max_abs_y = 12.0) {
-  std::mt19937_64 rng(5);
+  Xoshiro256ss rng(5);
   std::vector<DalmrPoint> out;
   const Pose2 now_inv = poses.back().inverse();
   std::uint32_t idx = 0;

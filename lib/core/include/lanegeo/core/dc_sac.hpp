@@ -20,10 +20,10 @@
 #pragma once
 
 #include <cstdint>
-#include <random>
 #include <vector>
 
 #include "lanegeo/core/local_map.hpp"
+#include "lanegeo/core/random.hpp"
 #include "lanegeo/core/search_area.hpp"
 #include "lanegeo/core/se2.hpp"
 
@@ -42,10 +42,12 @@ struct DcSacConfig {
   std::size_t max_candidates_per_point = 256;  // map candidates kept per detection point
   std::size_t score_points = 64;           // detection points in the scoring subset
   std::size_t refit_iterations = 4;        // Gauss-Newton iterations of the refit
-  // Stop sampling after this (ms). A safety net for a 10 Hz loop, not the working bound:
-  // max_hypotheses is, so results do not depend on how busy the machine is (a 1.5 ms
-  // budget made two replays of the same drive differ by metres under load).
-  double time_budget_ms = 20.0;
+  // Stop sampling after this (ms); 0 (default): no wall-clock limit. max_hypotheses is the
+  // working bound. A wall-clock limit makes the result depend on how busy the machine is:
+  // a 1.5 ms budget made two replays of one drive differ by metres under load, and even
+  // 20 ms was hit on a loaded 2-core host (two runs differed by centimetres), so it is off
+  // unless a deployment asks for it.
+  double time_budget_ms = 0.0;
   SearchArea maxArea() const { return {search_x_m, search_y_m, search_yaw_rad}; }
 };
 
@@ -72,7 +74,7 @@ struct DcSacResult {
 /// `detections`: DA-LMR points in the vehicle frame. `rng`: the caller's seeded engine.
 DcSacResult runDcSac(const std::vector<DalmrPoint>& detections, const LocalMap& local_map,
                      const Pose2& predicted, const SearchArea& area, const DcSacConfig& config,
-                     std::mt19937_64& rng);
+                     Xoshiro256ss& rng);
 
 /// NN radius association of all detection points under world pose `pose` (used by DC-SAC
 /// for its final associations and by Φ = 0).

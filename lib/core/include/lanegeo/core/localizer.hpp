@@ -38,7 +38,6 @@
 
 #include <cstdint>
 #include <memory>
-#include <random>
 #include <vector>
 
 #include "lanegeo/core/covariance.hpp"
@@ -50,6 +49,7 @@
 #include "lanegeo/core/local_map.hpp"
 #include "lanegeo/core/localizer_config.hpp"
 #include "lanegeo/core/marking.hpp"
+#include "lanegeo/core/random.hpp"
 #include "lanegeo/core/tracking_state.hpp"
 #include "lanegeo/core/window_graph.hpp"
 
@@ -102,7 +102,7 @@ class Localizer {
 
   LocalizerConfig config_;
   std::uint64_t seed_;
-  std::mt19937_64 rng_;
+  Xoshiro256ss rng_;  // portable (random.hpp): same stream on every standard library
   std::shared_ptr<const LaneMap> map_;
   LocalMap local_map_;
   DistanceField field_;

@@ -14,6 +14,15 @@ service:
   seed: 1                        # seed of the Localizer's random engine (DC-SAC sampling)
   reply_wait_ms: 1000            # ms, load_map: wait this long for the client's reply reader
   diagnostics_period_s: 1.0      # s, /diagnostics period (also an idle lanegeo/status)
+  workers: 0                     # fleet: worker threads running frames (0 = one per core)
+  fleet:                         # many vehicles in one process (lanegeo-service --fleet)
+    enabled: false               # false: the single-vehicle service under `namespace`
+    vehicles: []                 # allow-list of vehicle namespaces (car17 or /car17); [] = any
+    pattern: ""                  # ECMAScript regex a namespace (without the leading /) must match; "" = any
+                                 # (with both set, either admits a vehicle)
+    max_vehicles: 1000           # vehicles served at once; further discovered ones are refused (counted)
+    idle_timeout_s: 30.0         # s, a vehicle without odometry or detections this long is retired
+                                 # (its readers and writers deleted)
   odometry:
     buffer_size: 2000            # odometry samples kept (200 s at 10 Hz)
     max_gap_s: 1.0               # s, never interpolate the prior across a longer gap
@@ -21,7 +30,8 @@ service:
     wait_ms: 100                 # ms, a frame not yet covered by odometry waits this long, then is dropped
     timeout_s: 1.0               # s, no odometry for longer: state DEGRADED
   detections:
-    queue_size: 10               # frames waiting for the worker; beyond, the oldest is dropped (counted)
+    queue_size: 10               # frames waiting for the worker (per vehicle in a fleet); beyond, the
+                                 # oldest is dropped (counted, against that vehicle only)
     timeout_s: 2.0               # s, no detections for longer: state DEGRADED
 
 maps:

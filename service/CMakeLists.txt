@@ -6,8 +6,9 @@ add_library(lanegeo_dds STATIC
   dds/src/topics.cpp
 )
 target_include_directories(lanegeo_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/dds/include)
-# lanegeo_io for io::DetectionFrame, the type detections are converted to.
-target_link_libraries(lanegeo_dds PUBLIC lanegeo_msgs_idl lanegeo_core lanegeo_io fastrtps fastcdr)
+# Samples convert to core types only (core::DetectionFrame, core::yawFromQuaternion): no
+# lanegeo_io here.
+target_link_libraries(lanegeo_dds PUBLIC lanegeo_msgs_idl lanegeo_core fastrtps fastcdr)
 target_compile_definitions(lanegeo_dds PRIVATE
   LANEGEO_SOURCE_PROFILE="${PROJECT_SOURCE_DIR}/config/fastdds/loopback.xml")
 lanegeo_target_warnings(lanegeo_dds)
@@ -19,13 +20,21 @@ add_library(lanegeo_service STATIC
   src/odometry_buffer.cpp
   src/frame_queue.cpp
   src/map_store.cpp
+  src/map_requests.cpp
   src/service_stats.cpp
   src/status_report.cpp
+  src/vehicle_session.cpp
+  src/session_scheduler.cpp
+  src/report_msgs.cpp
   src/service_node.cpp
   src/localization_service.cpp
+  src/fleet_node.cpp
+  src/fleet_service.cpp
 )
 target_include_directories(lanegeo_service PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(lanegeo_service PUBLIC lanegeo_dds lanegeo_core lanegeo_io lanegeo_eval
+# lanegeo_io for the map loaders and the config reader; never lanegeo_eval (prior
+# interpolation is core's).
+target_link_libraries(lanegeo_service PUBLIC lanegeo_dds lanegeo_core lanegeo_io
                                       PRIVATE yaml-cpp)
 lanegeo_target_warnings(lanegeo_service)
 

@@ -22,8 +22,8 @@ using Clock = std::chrono::steady_clock;
 constexpr std::chrono::seconds kTimeout{10};
 
 /// Four lane lines of a straight two-lane-per-direction road, 150 points each (0.2 m).
-io::DetectionFrame generatedDetections() {
-  io::DetectionFrame f;
+core::DetectionFrame generatedDetections() {
+  core::DetectionFrame f;
   f.stamp = 1700000000.1;
   for (int line = 0; line < 4; ++line) {
     core::DetectedMarking m;
@@ -65,11 +65,11 @@ int runSelftest(const std::string& profile, std::uint32_t domain) {
   dds::Participant rx(options);
   std::cout << "DDS self-test: domain " << domain << ", profile " << tx.profilePath() << "\n";
 
-  const io::DetectionFrame frame = generatedDetections();
+  const core::DetectionFrame frame = generatedDetections();
   lanegeo_msgs::msg::LaneMarkingArray got_markings;
   const double ms_markings = roundTripMs<lanegeo_msgs::msg::LaneMarkingArrayPubSubType>(
       tx, rx, "rt/lane_markings", dds::toMsg(frame), got_markings);
-  const io::DetectionFrame back = dds::fromMsg(got_markings);
+  const core::DetectionFrame back = dds::fromMsg(got_markings);
   std::size_t points = 0, equal = 0;
   for (std::size_t m = 0; m < frame.markings.size() && m < back.markings.size(); ++m) {
     for (std::size_t i = 0; i < frame.markings[m].points.size(); ++i, ++points) {

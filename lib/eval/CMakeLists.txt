@@ -1,8 +1,7 @@
 # lanegeo_eval: trajectory errors (ATE, RPE, coverage), the paper's result tables
-# (console, Markdown, JSON), SVG plots, prior interpolation and the offline runner.
+# (console, Markdown, JSON), SVG plots and the offline runner (prior interpolation is core's).
 find_package(Threads REQUIRED)
 add_library(lanegeo_eval
-  src/pose_interpolation.cpp
   src/trajectory_errors.cpp
   src/results_table.cpp
   src/trajectory_svg.cpp

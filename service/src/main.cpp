@@ -1,5 +1,6 @@
 // lanegeo-service: the long-running localization participant.
 //   lanegeo-service --config config/lanegeo.yaml [--namespace NS] [--domain N] [--dds-profile FILE]
+//                   [--fleet] [--workers N]
 // Exit codes: 0 clean shutdown (SIGINT/SIGTERM), 2 bad command line or configuration,
 // 1 start-up failure (DDS, start-up map).
 #include <CLI/CLI.hpp>
@@ -10,6 +11,7 @@
 #include "lanegeo/dds/participant.hpp"
 #include "lanegeo/dds/topics.hpp"
 #include "lanegeo/io/io_error.hpp"
+#include "lanegeo/service/fleet_service.hpp"
 #include "lanegeo/service/localization_service.hpp"
 
 namespace {
@@ -25,6 +27,36 @@ sigset_t blockShutdownSignals() {
   return set;
 }
 
+void waitForShutdown(const sigset_t& signals) {
+  int received = 0;
+  sigwait(&signals, &received);
+  std::cerr << "lanegeo-service: " << (received == SIGINT ? "SIGINT" : "SIGTERM")
+            << ": draining and shutting down\n";
+}
+
+/// --fleet: every vehicle discovered, one session each (lanegeo/service/fleet_service.hpp).
+int runFleet(const lanegeo::service::ServiceConfig& config, const sigset_t& signals) {
+  lanegeo::service::FleetService service(config);
+  service.start();
+  std::cerr << "lanegeo-service: running as fleet (domain " << config.domain_id << ", namespace '"
+            << config.ns << "', profile " << service.profilePath() << ")\n"
+            << "lanegeo-service: map: " << service.mapSummary() << "\n";
+  waitForShutdown(signals);
+  const auto vehicles = service.vehicles();
+  std::uint64_t processed = 0, dropped = 0;
+  service.stop();
+  for (const auto& ns : vehicles) {
+    if (const auto* s = service.vehicleStats(ns)) {
+      processed += s->frames_processed;
+      dropped += s->droppedTotal();
+    }
+  }
+  std::cerr << "lanegeo-service: vehicles served " << service.counters().vehicles_admitted
+            << " (retired " << service.counters().vehicles_retired << "), frames processed "
+            << processed << ", dropped " << dropped << "\n";
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -34,10 +66,14 @@ int main(int argc, char** argv) {
   std::string ns;
   std::string profile;
   long domain = -1;
+  bool fleet = false;
+  std::size_t workers = 0;
   app.add_option("--config", config_path, "service configuration (YAML)")->required();
   app.add_option("--namespace", ns, "ROS 2 namespace (overrides service.namespace)");
   app.add_option("--domain", domain, "DDS domain id (overrides service.domain_id)")->check(CLI::Range(0, 232));
   app.add_option("--dds-profile", profile, "Fast DDS XML profile (overrides service.dds_profile)");
+  app.add_flag("--fleet", fleet, "serve every vehicle discovered (service.fleet.enabled)");
+  app.add_option("--workers", workers, "fleet: worker threads (overrides service.workers; 0 = cores)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -51,21 +87,21 @@ int main(int argc, char** argv) {
     config.ns = lanegeo::dds::normaliseNamespace(config.ns);
     if (domain >= 0) config.domain_id = static_cast<std::uint32_t>(domain);
     if (!profile.empty()) config.dds_profile = profile;
+    if (fleet) config.fleet.enabled = true;
+    if (app.count("--workers") > 0) config.workers = workers;
   } catch (const std::exception& e) {
     std::cerr << "lanegeo-service: configuration error: " << e.what() << "\n";
     return 2;
   }
 
   try {
+    if (config.fleet.enabled) return runFleet(config, signals);
     lanegeo::service::LocalizationService service(config);
     service.start();
     std::cerr << "lanegeo-service: running (domain " << config.domain_id << ", namespace '"
               << config.ns << "', profile " << service.profilePath() << ")\n"
               << "lanegeo-service: map: " << service.mapSummary() << "\n";
-    int received = 0;
-    sigwait(&signals, &received);
-    std::cerr << "lanegeo-service: " << (received == SIGINT ? "SIGINT" : "SIGTERM")
-              << ": draining and shutting down\n";
+    waitForShutdown(signals);
     service.stop();
     const auto& s = service.stats();
     std::cerr << "lanegeo-service: frames received " << s.frames_received << ", processed "

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "lanegeo/eval/pose_interpolation.hpp"
+#include "lanegeo/core/prior_interpolation.hpp"
 
 namespace lanegeo::service {
 
@@ -36,7 +36,7 @@ Prior OdometryBuffer::priorAt(double stamp) const {
   }
   if (stamp < poses_.front().stamp) {
     // Before the oldest pose kept: held within the extrapolation margin, as the offline
-    // runner does (eval::interpolatePose), so replay and `lanegeo run` agree.
+    // runner does (core::interpolatePose), so replay and `lanegeo run` agree.
     if (poses_.front().stamp - stamp <= config_.max_extrapolation_s) {
       return {PriorStatus::Ok, poses_.front().pose};
     }
@@ -48,7 +48,7 @@ Prior OdometryBuffer::priorAt(double stamp) const {
   if (after->stamp == stamp) return {PriorStatus::Ok, after->pose};
   const auto before = std::prev(after);
   if (after->stamp - before->stamp > config_.max_gap_s) return {PriorStatus::Gap, {}};
-  return {PriorStatus::Ok, eval::interpolateBetween(*before, *after, stamp)};
+  return {PriorStatus::Ok, core::interpolateBetween(*before, *after, stamp)};
 }
 
 std::optional<double> OdometryBuffer::newestStamp() const {

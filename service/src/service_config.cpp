@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <functional>
 #include <map>
+#include <regex>
 
 #include "lanegeo/dds/topics.hpp"
 #include "lanegeo/io/io_error.hpp"
@@ -71,6 +72,15 @@ std::string positive(const double& v) { return v > 0.0 ? "" : "must be > 0"; }
 std::string nonNegative(const double& v) { return v >= 0.0 ? "" : "must be >= 0"; }
 std::string atLeastOne(const std::size_t& v) { return v >= 1 ? "" : "must be >= 1"; }
 
+std::string namespaceProblem(const std::string& ns) {
+  try {
+    dds::normaliseNamespace(ns);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
 std::string resolve(const fs::path& base, const std::string& p) {
   if (p.empty()) return p;
   const fs::path path(p);
@@ -78,14 +88,7 @@ std::string resolve(const fs::path& base, const std::string& p) {
 }
 
 void readService(Section s, ServiceConfig& c) {
-  s.get<std::string>("namespace", c.ns, [](const std::string& ns) {
-    try {
-      dds::normaliseNamespace(ns);
-    } catch (const std::invalid_argument& e) {
-      return std::string(e.what());
-    }
-    return std::string();
-  });
+  s.get<std::string>("namespace", c.ns, namespaceProblem);
   s.get<std::uint32_t>("domain_id", c.domain_id,
                        [](const std::uint32_t& d) { return d <= 232 ? "" : "must be 0..232"; });
   s.get<std::string>("dds_profile", c.dds_profile);
@@ -99,6 +102,26 @@ void readService(Section s, ServiceConfig& c) {
   s.get<std::uint64_t>("seed", c.seed);
   s.get<double>("reply_wait_ms", c.reply_wait_ms, nonNegative);
   s.get<double>("diagnostics_period_s", c.diagnostics_period_s, positive);
+  s.get<std::size_t>("workers", c.workers);
+  Section f = s.sub("fleet");
+  f.get<bool>("enabled", c.fleet.enabled);
+  f.get<std::vector<std::string>>("vehicles", c.fleet.vehicles, [](const std::vector<std::string>& v) {
+    for (const auto& ns : v) {
+      if (const std::string why = namespaceProblem(ns); !why.empty()) return ns + ": " + why;
+    }
+    return std::string();
+  });
+  f.get<std::string>("pattern", c.fleet.pattern, [](const std::string& p) {
+    try {
+      std::regex re(p, std::regex::ECMAScript);
+    } catch (const std::regex_error& e) {
+      return std::string("bad regular expression: ") + e.what();
+    }
+    return std::string();
+  });
+  f.get<std::size_t>("max_vehicles", c.fleet.max_vehicles, atLeastOne);
+  f.get<double>("idle_timeout_s", c.fleet.idle_timeout_s, positive);
+  f.finish();
   Section o = s.sub("odometry");
   o.get<std::size_t>("buffer_size", c.odometry.buffer_size, atLeastOne);
   o.get<double>("max_gap_s", c.odometry.max_gap_s, positive);

@@ -1,15 +1,5 @@
 #include "lanegeo/service/service_node.hpp"
 
-#include <fastdds/dds/publisher/DataWriterListener.hpp>
-#include <fastdds/dds/subscriber/DataReaderListener.hpp>
-#include <fastdds/dds/subscriber/SampleInfo.hpp>
-#include <fastdds/rtps/common/WriteParams.h>
-
-#include <condition_variable>
-#include <mutex>
-#include <set>
-#include <thread>
-
 #include "diagnostic_msgs/msg/DiagnosticArrayPubSubTypes.h"
 #include "geometry_msgs/msg/PoseWithCovarianceStampedPubSubTypes.h"
 #include "lanegeo/dds/convert.hpp"
@@ -19,62 +9,14 @@
 #include "lanegeo_msgs/msg/LocalizationStatusPubSubTypes.h"
 #include "lanegeo_msgs/srv/LoadMapPubSubTypes.h"
 #include "nav_msgs/msg/OdometryPubSubTypes.h"
+#include "dds_listeners.hpp"
+#include "report_msgs.hpp"
 
 namespace lanegeo::service {
 
 namespace {
 
 namespace fdds = eprosima::fastdds::dds;
-namespace rtps = eprosima::fastrtps::rtps;
-
-// A listener drains at most this many samples per callback, so it always returns soon.
-constexpr int kMaxTakesPerCallback = 256;
-
-/// Takes every available sample of type Msg and hands it to `handle`.
-template <class Msg, class Handle>
-class TakingListener : public fdds::DataReaderListener {
- public:
-  explicit TakingListener(Handle handle) : handle_(std::move(handle)) {}
-  void on_data_available(fdds::DataReader* reader) override {
-    fdds::SampleInfo info;
-    for (int i = 0; i < kMaxTakesPerCallback; ++i) {
-      if (reader->take_next_sample(&msg_, &info) != ReturnCode_t::RETCODE_OK) return;
-      if (info.valid_data) handle_(msg_, info);
-    }
-  }
-
- private:
-  Handle handle_;
-  Msg msg_;  // reused buffer: only this listener's thread touches it
-};
-
-template <class Msg, class Handle>
-std::unique_ptr<fdds::DataReaderListener> makeListener(Handle h) {
-  return std::make_unique<TakingListener<Msg, Handle>>(std::move(h));
-}
-
-/// Tracks which readers the reply writer is matched with (DataWriter::
-/// get_matched_subscriptions is not supported by Fast DDS 2.9).
-class ReplyMatchListener : public fdds::DataWriterListener {
- public:
-  void on_publication_matched(fdds::DataWriter*, const fdds::PublicationMatchedStatus& s) override {
-    const rtps::GUID_t guid = rtps::iHandle2GUID(s.last_subscription_handle);
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      if (s.current_count_change > 0) matched_.insert(guid); else matched_.erase(guid);
-    }
-    cv_.notify_all();
-  }
-  bool waitFor(const rtps::GUID_t& guid, std::chrono::milliseconds wait) {
-    std::unique_lock<std::mutex> lock(mutex_);
-    return cv_.wait_for(lock, wait, [&] { return matched_.count(guid) > 0; });
-  }
-
- private:
-  std::mutex mutex_;
-  std::condition_variable cv_;
-  std::set<rtps::GUID_t> matched_;
-};
 
 }  // namespace
 
@@ -89,7 +31,7 @@ struct ServiceNode::Impl {
   std::string frame_id;
 };
 
-ServiceNode::ServiceNode(const ServiceConfig& config, NodeCallbacks cb) : impl_(new Impl) {
+ServiceNode::ServiceNode(const ServiceConfig& config, EdgeCallbacks cb) : impl_(new Impl) {
   const std::string ns = dds::normaliseNamespace(config.ns);
   dds::ParticipantOptions options;
   options.profile_file = config.dds_profile;
@@ -124,13 +66,7 @@ ServiceNode::ServiceNode(const ServiceConfig& config, NodeCallbacks cb) : impl_(
       });
   impl_->request_listener = makeListener<lanegeo_msgs::srv::LoadMap_Request>(
       [f = cb.on_map_request](const lanegeo_msgs::srv::LoadMap_Request& m, const fdds::SampleInfo& info) {
-        // rmw_fastrtps: the client puts its reply reader's GUID in related_sample_identity;
-        // the reply goes to {that GUID, this request's sequence number}.
-        RequestId id = info.sample_identity;
-        if (info.related_sample_identity.writer_guid() != rtps::GUID_t::unknown()) {
-          id.writer_guid(info.related_sample_identity.writer_guid());
-        }
-        f(MapRequest{m.map_url(), m.format(), m.origin_lat(), m.origin_lon()}, id);
+        f(fromRequestMsg(m), replyAddressOf(info));
       });
   p.createReader(p.topic<nav_msgs::msg::OdometryPubSubType>(dds::topicName(ns, dds::names::kOdometry)),
                  dds::odometryReaderQos(input), impl_->odometry_listener.get());
@@ -151,23 +87,25 @@ void ServiceNode::publishPose(const core::Estimate& e) {
   impl_->pose_writer->write(&msg);
 }
 
-void ServiceNode::publishStatus(lanegeo_msgs::msg::LocalizationStatus& status) {
-  impl_->status_writer->write(&status);
+void ServiceNode::publishStatus(const StatusReport& status) {
+  auto msg = toStatusMsg(status);
+  impl_->status_writer->write(&msg);
 }
 
-void ServiceNode::publishDiagnostics(diagnostic_msgs::msg::DiagnosticArray& diagnostics) {
-  impl_->diagnostics_writer->write(&diagnostics);
+void ServiceNode::publishDiagnostics(const DiagnosticsReport& diagnostics) {
+  auto msg = toDiagnosticsMsg(diagnostics);
+  impl_->diagnostics_writer->write(&msg);
 }
 
-bool ServiceNode::sendReply(const RequestId& request, lanegeo_msgs::srv::LoadMap_Response& response,
+bool ServiceNode::sendReply(const RequestId& request, const MapReply& reply,
                             std::chrono::milliseconds wait) {
-  const bool matched = impl_->reply_listener.waitFor(request.writer_guid(), wait);
-  rtps::WriteParams params;
-  params.related_sample_identity(request);
-  impl_->reply_writer->write(&response, params);
-  return matched;
+  return writeReply(*impl_->reply_writer, impl_->reply_listener, request, reply, wait);
 }
 
-const std::string& ServiceNode::profilePath() const { return impl_->participant->profilePath(); }
+std::string ServiceNode::describe() const { return impl_->participant->profilePath(); }
+
+std::unique_ptr<ServiceEdge> makeDdsEdge(const ServiceConfig& config, EdgeCallbacks callbacks) {
+  return std::make_unique<ServiceNode>(config, std::move(callbacks));
+}
 
 }  // namespace lanegeo::service

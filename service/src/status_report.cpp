@@ -1,9 +1,6 @@
 #include "lanegeo/service/status_report.hpp"
 
-#include <cmath>
 #include <cstdio>
-
-#include "lanegeo/dds/convert.hpp"
 
 namespace lanegeo::service {
 
@@ -15,38 +12,27 @@ std::string number(double v, int decimals) {
   return buf;
 }
 
-void setStamp(std_msgs::msg::Header& h, double stamp) {
-  h.stamp(dds::toTimeMsg(std::isfinite(stamp) ? stamp : 0.0));
-}
-
 }  // namespace
 
-lanegeo_msgs::msg::LocalizationStatus statusFromEstimate(const core::Estimate& e,
-                                                         std::uint64_t frames_dropped) {
-  auto s = statusOnly(e.stamp, e.state, e.reason, frames_dropped);
-  s.pseudo_entropy(e.pseudo_entropy_per_m);
-  s.search_x_m(e.search_area.x_m);
-  s.search_y_m(e.search_area.y_m);
-  s.search_yaw_rad(e.search_area.yaw_rad);
-  s.detection_points(static_cast<std::uint32_t>(e.counts.detection_points));
-  s.map_points(static_cast<std::uint32_t>(e.counts.local_map_points));
-  s.inliers(static_cast<std::uint32_t>(e.counts.inliers));
-  s.correction_x_m(e.correction.x);
-  s.correction_y_m(e.correction.y);
-  s.correction_yaw_rad(e.correction.yaw);
-  s.processing_time_ms(e.timings.total_ms);
+StatusReport statusFromEstimate(const core::Estimate& e, std::uint64_t frames_dropped) {
+  StatusReport s = statusOnly(e.stamp, e.state, e.reason, frames_dropped);
+  s.pseudo_entropy_per_m = e.pseudo_entropy_per_m;
+  s.search_area = e.search_area;
+  s.detection_points = static_cast<std::uint32_t>(e.counts.detection_points);
+  s.map_points = static_cast<std::uint32_t>(e.counts.local_map_points);
+  s.inliers = static_cast<std::uint32_t>(e.counts.inliers);
+  s.correction = e.correction;
+  s.processing_time_ms = e.timings.total_ms;
   return s;
 }
 
-lanegeo_msgs::msg::LocalizationStatus statusOnly(double stamp, core::TrackingState state,
-                                                 const std::string& reason,
-                                                 std::uint64_t frames_dropped) {
-  lanegeo_msgs::msg::LocalizationStatus s;
-  setStamp(s.header(), stamp);
-  s.header().frame_id("base_link");
-  s.state(static_cast<std::uint8_t>(state));
-  s.reason(reason);
-  s.frames_dropped(frames_dropped);
+StatusReport statusOnly(double stamp, core::TrackingState state, const std::string& reason,
+                        std::uint64_t frames_dropped) {
+  StatusReport s;
+  s.stamp = stamp;
+  s.state = state;
+  s.reason = reason;
+  s.frames_dropped = frames_dropped;
   return s;
 }
 
@@ -64,23 +50,19 @@ ServiceHealth serviceHealth(bool has_map, double since_odometry_s, double odomet
   return {localizer_state, localizer_reason};
 }
 
-diagnostic_msgs::msg::DiagnosticArray diagnosticsMessage(const DiagnosticsInput& in) {
-  diagnostic_msgs::msg::DiagnosticStatus st;
-  st.name("lanegeo: localization");
-  st.hardware_id(in.hardware_id);
+DiagnosticsReport diagnosticsReport(const DiagnosticsInput& in) {
+  DiagnosticsReport st;
+  st.stamp = in.stamp;
+  st.name = "lanegeo: localization";
+  st.hardware_id = in.hardware_id;
   switch (in.health.state) {
-    case core::TrackingState::Tracking: st.level(0); break;
-    case core::TrackingState::Lost: st.level(2); break;
-    default: st.level(1); break;
+    case core::TrackingState::Tracking: st.level = 0; break;
+    case core::TrackingState::Lost: st.level = 2; break;
+    default: st.level = 1; break;
   }
-  st.message(std::string(core::toString(in.health.state)) +
-             (in.health.reason.empty() ? "" : ": " + in.health.reason));
-  auto add = [&st](const std::string& key, const std::string& value) {
-    diagnostic_msgs::msg::KeyValue kv;
-    kv.key(key);
-    kv.value(value);
-    st.values().push_back(kv);
-  };
+  st.message = std::string(core::toString(in.health.state)) +
+               (in.health.reason.empty() ? "" : ": " + in.health.reason);
+  auto add = [&st](const std::string& key, const std::string& value) { st.values.emplace_back(key, value); };
   add("state", core::toString(in.health.state));
   add("reason", in.health.reason);
   const ServiceStats& s = *in.stats;
@@ -106,10 +88,7 @@ diagnostic_msgs::msg::DiagnosticArray diagnosticsMessage(const DiagnosticsInput&
   add("map_length_m", number(in.map ? in.map->length_m : 0.0, 1));
   add("map_requests", std::to_string(s.map_requests.load()));
   add("map_requests_failed", std::to_string(s.map_requests_failed.load()));
-  diagnostic_msgs::msg::DiagnosticArray out;
-  setStamp(out.header(), in.stamp);
-  out.status().push_back(st);
-  return out;
+  return st;
 }
 
 }  // namespace lanegeo::service

@@ -9,13 +9,6 @@
 
 namespace lanegeo::io {
 
-double yawFromQuaternion(double qx, double qy, double qz, double qw) {
-  // Yaw of the ZYX Euler decomposition: atan2(2 (w z + x y), 1 - 2 (y^2 + z^2)), written
-  // with the squared norm so a non-unit quaternion gives the same angle.
-  const double n2 = qx * qx + qy * qy + qz * qz + qw * qw;
-  return core::normalizeAngle(std::atan2(2.0 * (qw * qz + qx * qy), n2 - 2.0 * (qy * qy + qz * qz)));
-}
-
 core::StampedPose planarPose(const TumRecord& r) {
   core::StampedPose pose;
   pose.stamp = r.stamp;

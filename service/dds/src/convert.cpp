@@ -6,7 +6,7 @@
 #include <limits>
 #include <stdexcept>
 
-#include "lanegeo/io/tum.hpp"
+#include "lanegeo/core/quaternion_yaw.hpp"
 
 namespace lanegeo::dds {
 
@@ -72,10 +72,10 @@ geometry_msgs::msg::Quaternion yawToQuaternion(double yaw_rad) {
 
 double quaternionToYaw(const geometry_msgs::msg::Quaternion& q) {
   // The TUM reader's conversion, so an offline run and the service agree to the bit.
-  return io::yawFromQuaternion(q.x(), q.y(), q.z(), q.w());
+  return core::yawFromQuaternion(q.x(), q.y(), q.z(), q.w());
 }
 
-lanegeo_msgs::msg::LaneMarkingArray toMsg(const io::DetectionFrame& frame) {
+lanegeo_msgs::msg::LaneMarkingArray toMsg(const core::DetectionFrame& frame) {
   lanegeo_msgs::msg::LaneMarkingArray msg;
   msg.header().stamp(toTimeMsg(frame.stamp));
   msg.header().frame_id(frame.frame_id);
@@ -97,8 +97,8 @@ lanegeo_msgs::msg::LaneMarkingArray toMsg(const io::DetectionFrame& frame) {
   return msg;
 }
 
-io::DetectionFrame fromMsg(const lanegeo_msgs::msg::LaneMarkingArray& msg) {
-  io::DetectionFrame frame;
+core::DetectionFrame fromMsg(const lanegeo_msgs::msg::LaneMarkingArray& msg) {
+  core::DetectionFrame frame;
   frame.stamp = fromTimeMsg(msg.header().stamp());
   frame.frame_id = msg.header().frame_id();
   frame.markings.reserve(msg.markings().size());

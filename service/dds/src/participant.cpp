@@ -69,14 +69,14 @@ void disableIntraprocessDelivery() {
 }
 
 Participant::Participant(const ParticipantOptions& options,
-                         fdds::DomainParticipantListener* listener)
+                         fdds::DomainParticipantListener* listener, const fdds::StatusMask& mask)
     : profile_path_(options.profile_file.empty() ? defaultProfilePath() : options.profile_file) {
   ParticipantOptions resolved = options;
   resolved.profile_file = profile_path_;
   fdds::DomainParticipantQos qos = loadParticipantQos(resolved);
   qos.name(options.name);
   participant_ = fdds::DomainParticipantFactory::get_instance()->create_participant(
-      options.domain_id, qos, listener, fdds::StatusMask::all());
+      options.domain_id, qos, listener, mask);
   if (participant_ == nullptr) {
     throw DdsError("participant '" + options.name + "' (domain " +
                    std::to_string(options.domain_id) + ", profile " + profile_path_ +
@@ -124,6 +124,17 @@ fdds::DataReader& Participant::createReader(fdds::Topic& topic, const fdds::Data
   fdds::DataReader* reader = subscriber_->create_datareader(&topic, qos, listener);
   if (reader == nullptr) throw DdsError("reader on " + topic.get_name() + ": creation failed");
   return *reader;
+}
+
+void Participant::deleteWriter(fdds::DataWriter& writer) { publisher_->delete_datawriter(&writer); }
+
+void Participant::deleteReader(fdds::DataReader& reader) { subscriber_->delete_datareader(&reader); }
+
+void Participant::deleteTopic(const std::string& name) {
+  const auto it = topics_.find(name);
+  if (it == topics_.end()) return;
+  participant_->delete_topic(it->second);
+  topics_.erase(it);
 }
 
 }  // namespace lanegeo::dds

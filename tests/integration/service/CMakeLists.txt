@@ -21,6 +21,12 @@ lanegeo_add_gtest(NAME test_service_bad_samples
                   LIBS lanegeo_service_test_support LABELS integration TIMEOUT 120)
 target_include_directories(test_service_bad_samples PRIVATE ${PROJECT_SOURCE_DIR}/clients/src)
 target_link_libraries(test_service_bad_samples PRIVATE CLI11::CLI11)
-foreach(t test_service_replay test_service_load_map test_service_bad_samples)
+# lanegeo-service --fleet: several `lanegeo replay` vehicles against one process.
+set(LANEGEO_FLEET_TEST_VEHICLES 20 CACHE STRING "Vehicles of the fleet integration test")
+lanegeo_add_gtest(NAME test_fleet_replay SOURCES test_fleet_replay.cpp
+                  LIBS lanegeo_service_test_support LABELS integration TIMEOUT 300)
+target_compile_definitions(test_fleet_replay PRIVATE
+  LANEGEO_FLEET_TEST_VEHICLES=${LANEGEO_FLEET_TEST_VEHICLES})
+foreach(t test_service_replay test_service_load_map test_service_bad_samples test_fleet_replay)
   add_dependencies(${t} ${service_test_deps})
 endforeach()

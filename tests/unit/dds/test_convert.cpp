@@ -7,7 +7,7 @@
 #include <cstring>
 
 #include "lanegeo/dds/convert.hpp"
-#include "lanegeo/io/tum.hpp"
+#include "lanegeo/core/quaternion_yaw.hpp"
 
 namespace {
 
@@ -62,7 +62,7 @@ TEST(Convert, YawQuaternionRoundTripKeepsTheSign) {
   odd.y(-0.02);
   odd.z(0.412345678);
   odd.w(0.9);
-  EXPECT_EQ(dds::quaternionToYaw(odd), io::yawFromQuaternion(0.01, -0.02, 0.412345678, 0.9));
+  EXPECT_EQ(dds::quaternionToYaw(odd), core::yawFromQuaternion(0.01, -0.02, 0.412345678, 0.9));
   const auto q = dds::yawToQuaternion(M_PI / 2);  // (0, 0, sin 45°, cos 45°)
   EXPECT_NEAR(q.z(), std::sqrt(0.5), 1e-15);
   EXPECT_NEAR(q.w(), std::sqrt(0.5), 1e-15);
@@ -90,7 +90,7 @@ TEST(Convert, PoseCovarianceGoesToTheXYYawEntriesOfTheRos6x6) {
 }
 
 TEST(Convert, DetectionFrameRoundTripKeepsMarkingsAndDropsZ) {
-  io::DetectionFrame f;
+  core::DetectionFrame f;
   f.stamp = 5.5;
   f.frame_id = "base_link";
   core::DetectedMarking m;

@@ -42,13 +42,10 @@ TEST(Diagnostics, CarryTheCountersAsKeyValues) {
   in.hardware_id = "lanegeo/car7";
   in.health = {TrackingState::Lost, "too few associations"};
   in.stats = &s;
-  const auto msg = service::diagnosticsMessage(in);
-  ASSERT_EQ(msg.status().size(), 1U);
-  const auto& st = msg.status()[0];
-  EXPECT_EQ(st.level(), 2);  // ERROR for LOST
-  EXPECT_EQ(st.hardware_id(), "lanegeo/car7");
-  std::map<std::string, std::string> kv;
-  for (const auto& v : st.values()) kv[v.key()] = v.value();
+  const auto st = service::diagnosticsReport(in);
+  EXPECT_EQ(st.level, 2);  // ERROR for LOST
+  EXPECT_EQ(st.hardware_id, "lanegeo/car7");
+  std::map<std::string, std::string> kv(st.values.begin(), st.values.end());
   EXPECT_EQ(kv["frames_received"], "12");
   EXPECT_EQ(kv["frames_processed"], "9");
   EXPECT_EQ(kv["frames_dropped"], "3");

@@ -10,12 +10,12 @@
 #include <mutex>
 #include <optional>
 
-#include "lanegeo/io/detection_frame.hpp"
+#include "lanegeo/core/detection_frame.hpp"
 
 namespace lanegeo::service {
 
 struct QueuedFrame {
-  io::DetectionFrame frame;
+  core::DetectionFrame frame;
   std::chrono::steady_clock::time_point received;  // when the listener got it
 };
 

@@ -1,32 +1,30 @@
-// lanegeo-service's core loop, DDS on the edges:
-//   listeners -> OdometryBuffer / FrameQueue / map requests (copies only)
-//   worker thread: frame -> prior at its stamp -> Localizer::process -> pose + status
+// lanegeo-service's core loop, the edge (DDS by default) on the outside:
+//   edge callbacks -> VehicleSession odometry / FrameQueue / map requests (copies only)
+//   worker thread: frame -> VehicleSession::process (prior, Localizer, pose + status)
 //   map thread: load_map requests -> load, swap atomically, reply
 //   diagnostics thread: /diagnostics every diagnostics_period_s (and a status when idle)
 #pragma once
 
 #include <atomic>
-#include <condition_variable>
-#include <deque>
 #include <memory>
 #include <mutex>
 #include <thread>
 
-#include "lanegeo/core/localizer.hpp"
 #include "lanegeo/service/frame_queue.hpp"
+#include "lanegeo/service/map_requests.hpp"
 #include "lanegeo/service/map_store.hpp"
-#include "lanegeo/service/odometry_buffer.hpp"
 #include "lanegeo/service/service_config.hpp"
-#include "lanegeo/service/service_node.hpp"
+#include "lanegeo/service/service_edge.hpp"
 #include "lanegeo/service/service_stats.hpp"
+#include "lanegeo/service/vehicle_session.hpp"
 
 namespace lanegeo::service {
 
-class LocalizationService {
+class LocalizationService : private SessionOutput {
  public:
-  /// Creates the DDS entities and loads the start-up map (if configured). Throws
-  /// dds::DdsError or std::runtime_error on a start-up failure.
-  explicit LocalizationService(ServiceConfig config);
+  /// Creates the edge (`make_edge`, the DDS node by default) and loads the start-up map
+  /// (if configured). Throws dds::DdsError or std::runtime_error on a start-up failure.
+  explicit LocalizationService(ServiceConfig config, const EdgeFactory& make_edge = {});
   ~LocalizationService();
 
   /// Starts the worker, map and diagnostics threads.
@@ -34,46 +32,28 @@ class LocalizationService {
   /// Drains the frames already queued, stops the threads. Idempotent.
   void stop();
 
-  const ServiceStats& stats() const { return stats_; }
-  const std::string& profilePath() const { return node_->profilePath(); }
+  const ServiceStats& stats() const { return session_->stats(); }
+  std::string profilePath() const { return edge_->describe(); }
   /// A one-line summary of the start-up map, or why there is none.
-  std::string mapSummary() const;
+  std::string mapSummary() const { return describeMap(maps_.current()); }
 
  private:
-  struct PendingRequest {
-    MapRequest request;
-    RequestId id;
-  };
-  void onOdometry(const core::StampedPose& pose);
-  void onDetections(io::DetectionFrame&& frame);
-  void onMapRequest(const MapRequest& request, const RequestId& id);
+  // SessionOutput of the session: forwards to the edge (created after the session).
+  void publishPose(const core::Estimate& estimate) override { edge_->publishPose(estimate); }
+  void publishStatus(const StatusReport& status) override { edge_->publishStatus(status); }
+  void onDetections(core::DetectionFrame&& frame);
   void workerLoop();
-  void processFrame(QueuedFrame&& queued);
-  void mapLoop();
   void diagnosticsLoop();
-  Prior waitForPrior(double stamp);
-  void publishDropped(const io::DetectionFrame& frame, DropReason reason);
 
   ServiceConfig config_;
-  ServiceStats stats_;
-  OdometryBuffer odometry_;
   FrameQueue frames_;
   MapStore maps_;
-  core::Localizer localizer_;  // worker thread only
-  std::shared_ptr<const LoadedMap> localizer_map_;  // worker thread only
-  std::unique_ptr<ServiceNode> node_;
+  std::unique_ptr<VehicleSession> session_;
+  std::unique_ptr<ServiceEdge> edge_;  // destroyed first: no callback outlives the session
 
-  std::mutex requests_mutex_;
-  std::condition_variable requests_cv_;
-  std::deque<PendingRequest> requests_;
+  MapRequestQueue requests_;
 
   std::atomic<bool> running_{false};
-  std::atomic<double> last_detection_wall_s_{0.0};
-  std::atomic<double> last_odometry_wall_s_{0.0};
-  std::atomic<double> last_status_wall_s_{0.0};
-  std::atomic<std::uint8_t> last_state_{0};
-  std::mutex reason_mutex_;
-  std::string last_reason_;
   std::thread worker_, map_thread_, diagnostics_thread_;
 };
 

@@ -32,6 +32,15 @@ struct MapsConfig {
   std::string startup;                    // map loaded at start-up ("" = none)
 };
 
+/// Many vehicles in one process (off by default: the single-vehicle service).
+struct FleetConfig {
+  bool enabled = false;                // serve every vehicle discovered (lanegeo-service --fleet)
+  std::vector<std::string> vehicles;   // allow-list of namespaces ("car17" or "/car17"); empty = any
+  std::string pattern;                 // ECMAScript regex a namespace (without "/") must match; "" = any
+  std::size_t max_vehicles = 1000;     // vehicles served at once; further ones are ignored (counted)
+  double idle_timeout_s = 30.0;        // a vehicle silent this long is retired, its DDS entities deleted (s)
+};
+
 struct ServiceConfig {
   std::string ns;                // ROS 2 namespace ("" = none)
   std::uint32_t domain_id = 0;   // DDS domain (ROS_DOMAIN_ID)
@@ -41,6 +50,8 @@ struct ServiceConfig {
   std::uint64_t seed = 1;        // seed of the Localizer's random engine
   double reply_wait_ms = 1000.0; // wait for a client's reply reader before replying (ms)
   double diagnostics_period_s = 1.0;  // /diagnostics publication period (s)
+  std::size_t workers = 0;       // fleet: worker threads running frames (0 = one per core)
+  FleetConfig fleet;
   OdometryConfig odometry;
   DetectionsConfig detections;
   MapsConfig maps;

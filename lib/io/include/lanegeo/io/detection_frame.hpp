@@ -1,17 +1,11 @@
-// One line of detections.jsonl: the lane markings seen in one camera frame.
+// One line of detections.jsonl: the lane markings seen in one camera frame (the core type,
+// shared with the DDS edge).
 #pragma once
 
-#include <string>
-#include <vector>
-
-#include "lanegeo/core/marking.hpp"
+#include "lanegeo/core/detection_frame.hpp"
 
 namespace lanegeo::io {
 
-struct DetectionFrame {
-  double stamp = 0.0;                 // s, same clock as the TUM trajectories
-  std::string frame_id = "base_link"; // vehicle frame (x forward, y left)
-  std::vector<core::DetectedMarking> markings;
-};
+using core::DetectionFrame;
 
 }  // namespace lanegeo::io

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "lanegeo/core/quaternion_yaw.hpp"
 #include "lanegeo/core/se2.hpp"
 
 namespace lanegeo::io {
@@ -26,9 +27,8 @@ std::vector<TumRecord> readTumRecords(const std::string& path);
 /// readTumRecords, each record as a planar pose (planarPose).
 std::vector<core::StampedPose> readTum(const std::string& path);
 
-/// Yaw (rad, in (-pi, pi]) of the rotation given by a quaternion (need not be unit, must
-/// be non-zero). The one conversion used by the TUM reader and the DDS service alike.
-double yawFromQuaternion(double qx, double qy, double qz, double qw);
+/// Yaw of a quaternion: the core conversion, shared with the DDS edge.
+using core::yawFromQuaternion;
 /// The planar pose of a record: x, y and yawFromQuaternion (z is ignored).
 core::StampedPose planarPose(const TumRecord& r);
 /// The record of a planar pose: z = 0, quaternion (0, 0, sin(yaw/2), cos(yaw/2)).

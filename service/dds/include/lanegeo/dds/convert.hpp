@@ -8,7 +8,7 @@
 #include "geometry_msgs/msg/PoseWithCovarianceStamped.h"
 #include "geometry_msgs/msg/Quaternion.h"
 #include "lanegeo/core/se2.hpp"
-#include "lanegeo/io/detection_frame.hpp"
+#include "lanegeo/core/detection_frame.hpp"
 #include "lanegeo_msgs/msg/LaneMarkingArray.h"
 #include "nav_msgs/msg/Odometry.h"
 
@@ -26,9 +26,9 @@ geometry_msgs::msg::Quaternion yawToQuaternion(double yaw_rad);
 /// kept; the quaternion need not be normalised.
 double quaternionToYaw(const geometry_msgs::msg::Quaternion& q);
 
-lanegeo_msgs::msg::LaneMarkingArray toMsg(const io::DetectionFrame& frame);
+lanegeo_msgs::msg::LaneMarkingArray toMsg(const core::DetectionFrame& frame);
 /// Copies the markings as they are (validation is the receiver's business); z is dropped.
-io::DetectionFrame fromMsg(const lanegeo_msgs::msg::LaneMarkingArray& msg);
+core::DetectionFrame fromMsg(const lanegeo_msgs::msg::LaneMarkingArray& msg);
 
 /// A planar pose with its 3x3 covariance over (x, y, yaw) as a ROS pose message: the 6x6
 /// covariance is row-major over (x, y, z, rot x, rot y, rot z); only the x, y, yaw rows and

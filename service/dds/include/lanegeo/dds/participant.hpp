@@ -51,8 +51,12 @@ void disableIntraprocessDelivery();
 /// readers created through it; the destructor deletes them all.
 class Participant {
  public:
+  /// `listener` gets the statuses of `mask` (and always the discovery callbacks). A
+  /// participant listener with data_on_readers in its mask would take the readers' data
+  /// callbacks: a discovery-only listener passes StatusMask::none().
   explicit Participant(const ParticipantOptions& options,
-                       eprosima::fastdds::dds::DomainParticipantListener* listener = nullptr);
+                       eprosima::fastdds::dds::DomainParticipantListener* listener = nullptr,
+                       const eprosima::fastdds::dds::StatusMask& mask = eprosima::fastdds::dds::StatusMask::all());
   ~Participant();
   Participant(const Participant&) = delete;
   Participant& operator=(const Participant&) = delete;
@@ -74,6 +78,11 @@ class Participant {
   eprosima::fastdds::dds::DataReader& createReader(
       eprosima::fastdds::dds::Topic& topic, const eprosima::fastdds::dds::DataReaderQos& qos,
       eprosima::fastdds::dds::DataReaderListener* listener = nullptr);
+  /// Delete one entity (the fleet service retiring a vehicle). A topic goes only after
+  /// every reader and writer on it.
+  void deleteWriter(eprosima::fastdds::dds::DataWriter& writer);
+  void deleteReader(eprosima::fastdds::dds::DataReader& reader);
+  void deleteTopic(const std::string& name);
 
  private:
   using TypeFactory = eprosima::fastdds::dds::TopicDataType* (*)();

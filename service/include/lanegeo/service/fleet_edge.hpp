@@ -1,0 +1,43 @@
+// The fleet service's edge, in core and service types only: vehicles announced by
+// discovery, per-vehicle inputs and outputs under the vehicle's namespace, the fleet's own
+// load_map and /diagnostics. FleetNode is the DDS implementation; tests use a fake.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "lanegeo/service/service_edge.hpp"
+
+namespace lanegeo::service {
+
+struct VehicleCallbacks {
+  // Called on the edge's receive threads: must only copy and return.
+  std::function<void(const core::StampedPose&)> on_odometry;
+  std::function<void(core::DetectionFrame&&)> on_detections;
+};
+
+struct FleetCallbacks {
+  /// A vehicle's lane_markings writer was discovered (namespace normalised, "/car17").
+  /// Called on the discovery thread: must only copy and return.
+  std::function<void(const std::string& ns)> on_vehicle_seen;
+  std::function<void(const MapRequest&, const RequestId&)> on_map_request;
+};
+
+class FleetEdge {
+ public:
+  virtual ~FleetEdge() = default;
+  /// The vehicle's readers (odometry, lane_markings) and writers (georeferenced_pose,
+  /// lanegeo/status) under `ns`; destroying the returned output deletes them all.
+  virtual std::unique_ptr<SessionOutput> addVehicle(const std::string& ns, VehicleCallbacks callbacks) = 0;
+  /// One /diagnostics sample: one status per vehicle, then the fleet summary.
+  virtual void publishDiagnostics(const std::vector<DiagnosticsReport>& reports) = 0;
+  virtual bool sendReply(const RequestId& request, const MapReply& reply,
+                         std::chrono::milliseconds wait) = 0;
+  virtual std::string describe() const = 0;
+};
+
+using FleetEdgeFactory = std::function<std::unique_ptr<FleetEdge>(const ServiceConfig&, FleetCallbacks)>;
+
+}  // namespace lanegeo::service

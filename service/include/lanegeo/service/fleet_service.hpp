@@ -1,0 +1,97 @@
+// lanegeo-service --fleet: many vehicles in one process.
+//   discovery -> admit the vehicle (allow-list, pattern, max_vehicles) -> its session
+//   (odometry buffer, Localizer, counters) and its DDS entities under its namespace
+//   listeners -> session odometry / SessionScheduler queue (copies only)
+//   worker pool (service.workers): frames of one vehicle in order, vehicles in turn
+//   one immutable map shared by all sessions; load_map swaps it between frames
+//   housekeeping: admits, retires vehicles silent for fleet.idle_timeout_s, /diagnostics
+#pragma once
+
+#include <atomic>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <regex>
+#include <shared_mutex>
+#include <set>
+#include <thread>
+
+#include "lanegeo/service/fleet_edge.hpp"
+#include "lanegeo/service/map_requests.hpp"
+#include "lanegeo/service/map_store.hpp"
+#include "lanegeo/service/service_config.hpp"
+#include "lanegeo/service/session_scheduler.hpp"
+#include "lanegeo/service/vehicle_session.hpp"
+
+namespace lanegeo::service {
+
+/// Whether the fleet config admits namespace `ns` ("/car17"): allow-list or pattern
+/// (either, when both are set; any when neither is).
+bool admitsVehicle(const FleetConfig& fleet, const std::string& ns);
+
+struct FleetCounters {
+  std::atomic<std::uint64_t> vehicles_admitted{0};
+  std::atomic<std::uint64_t> vehicles_retired{0};
+  std::atomic<std::uint64_t> vehicles_refused{0};  // not admitted, or beyond max_vehicles
+};
+
+class FleetService {
+ public:
+  /// Creates the edge (the DDS FleetNode by default) and loads the start-up map.
+  explicit FleetService(ServiceConfig config, const FleetEdgeFactory& make_edge = {});
+  ~FleetService();
+
+  void start();
+  /// Runs the frames already queued, stops the threads. Idempotent.
+  void stop();
+
+  /// Namespaces served now, sorted.
+  std::vector<std::string> vehicles() const;
+  /// A served vehicle's counters (nullptr when it is not served).
+  const ServiceStats* vehicleStats(const std::string& ns) const;
+  const FleetCounters& counters() const { return counters_; }
+  const ServiceStats& fleetStats() const { return fleet_stats_; }  // load_map counters
+  std::string profilePath() const { return edge_->describe(); }
+  std::string mapSummary() const;
+
+ private:
+  struct Vehicle : SessionOutput {
+    std::unique_ptr<VehicleSession> session;
+    std::mutex edge_mutex;
+    std::unique_ptr<SessionOutput> edge;  // null before addVehicle returned and once retired
+    void publishPose(const core::Estimate& e) override {
+      std::lock_guard<std::mutex> lock(edge_mutex);
+      if (edge) edge->publishPose(e);
+    }
+    void publishStatus(const StatusReport& s) override {
+      std::lock_guard<std::mutex> lock(edge_mutex);
+      if (edge) edge->publishStatus(s);
+    }
+    std::unique_ptr<SessionOutput> takeEdge() {
+      std::lock_guard<std::mutex> lock(edge_mutex);
+      return std::move(edge);
+    }
+  };
+  void onVehicleSeen(const std::string& ns);
+  void process(const std::string& ns, QueuedFrame&& frame);
+  void admitPending();
+  void retireIdle();
+  void publishDiagnostics();
+  void housekeepingLoop();
+
+  ServiceConfig config_;
+  MapStore maps_;
+  ServiceStats fleet_stats_;
+  FleetCounters counters_;
+  SessionScheduler scheduler_;
+  mutable std::shared_mutex vehicles_mutex_;
+  std::map<std::string, std::unique_ptr<Vehicle>> vehicles_;
+  std::mutex seen_mutex_;
+  std::set<std::string> seen_;  // discovered, not yet admitted
+  MapRequestQueue requests_;
+  std::atomic<bool> running_{false};
+  std::unique_ptr<FleetEdge> edge_;  // destroyed (explicitly) before the sessions
+  std::thread housekeeping_, map_thread_;
+};
+
+}  // namespace lanegeo::service

@@ -1,0 +1,65 @@
+// The service's edge to the outside: what the real-time loop receives (callbacks) and
+// publishes, in core and service types only. ServiceNode is the DDS implementation; tests
+// drive the loop through a fake edge, without a network.
+#pragma once
+
+#include <array>
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "lanegeo/core/detection_frame.hpp"
+#include "lanegeo/core/estimate.hpp"
+#include "lanegeo/service/map_store.hpp"
+#include "lanegeo/service/status_report.hpp"
+
+namespace lanegeo::service {
+
+/// Identifies a load_map request for its reply: the client's reply-reader GUID (16 bytes:
+/// prefix, entity id) and the request's sequence number. Opaque to the loop.
+struct RequestId {
+  std::array<std::uint8_t, 16> client_guid{};
+  std::uint64_t sequence = 0;
+};
+
+/// The load_map reply (lanegeo_msgs/srv/LoadMap response).
+struct MapReply {
+  MapLoadResult result = MapLoadResult::UndefinedFailure;
+  std::string message;
+  std::uint32_t markings = 0;
+  double length_m = 0.0;
+};
+
+struct EdgeCallbacks {
+  // Called on the edge's receive threads: must only copy and return.
+  std::function<void(const core::StampedPose&)> on_odometry;
+  std::function<void(core::DetectionFrame&&)> on_detections;
+  std::function<void(const MapRequest&, const RequestId&)> on_map_request;
+};
+
+/// What one vehicle's session publishes: its poses and statuses.
+class SessionOutput {
+ public:
+  virtual ~SessionOutput() = default;
+  virtual void publishPose(const core::Estimate& estimate) = 0;
+  virtual void publishStatus(const StatusReport& status) = 0;
+};
+
+class ServiceEdge : public SessionOutput {
+ public:
+  virtual void publishDiagnostics(const DiagnosticsReport& diagnostics) = 0;
+  /// Waits (at most `wait`) until the client can receive the reply, then replies.
+  /// Returns false when it never could (the reply is still sent).
+  virtual bool sendReply(const RequestId& request, const MapReply& reply,
+                         std::chrono::milliseconds wait) = 0;
+  /// Where the edge's transport comes from (the DDS profile file), for the start-up log.
+  virtual std::string describe() const = 0;
+};
+
+struct ServiceConfig;
+/// Creates the edge of a service; the callbacks stay valid until the edge is destroyed.
+using EdgeFactory = std::function<std::unique_ptr<ServiceEdge>(const ServiceConfig&, EdgeCallbacks)>;
+
+}  // namespace lanegeo::service

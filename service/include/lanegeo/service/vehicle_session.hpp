@@ -1,0 +1,72 @@
+// One vehicle's localisation: its odometry buffer, Localizer, counters and last state,
+// and the per-frame step (prior at the detection stamp, map swap between frames, the
+// method, pose and status out). The single-vehicle service runs one; the fleet service
+// one per vehicle. process() is called by one thread at a time (the caller orders frames).
+#pragma once
+
+#include <atomic>
+#include <chrono>
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include "lanegeo/core/detection_frame.hpp"
+#include "lanegeo/core/localizer.hpp"
+#include "lanegeo/service/frame_queue.hpp"
+#include "lanegeo/service/map_store.hpp"
+#include "lanegeo/service/odometry_buffer.hpp"
+#include "lanegeo/service/service_config.hpp"
+#include "lanegeo/service/service_edge.hpp"
+#include "lanegeo/service/service_stats.hpp"
+
+namespace lanegeo::service {
+
+class VehicleSession {
+ public:
+  /// `output` must outlive the session.
+  VehicleSession(const ServiceConfig& config, SessionOutput& output);
+
+  /// Listener side: copies the pose into the odometry buffer (counted).
+  void onOdometry(const core::StampedPose& pose);
+  /// Listener side: counts a received frame and stamps its receipt.
+  QueuedFrame receive(core::DetectionFrame&& frame);
+
+  /// One frame on `map` (nullptr = none loaded). Waits for odometry up to
+  /// odometry.wait_ms while `running` holds.
+  void process(QueuedFrame&& queued, const std::shared_ptr<const LoadedMap>& map,
+               const std::atomic<bool>& running);
+  /// Counts a frame dropped before process() and publishes its status.
+  void drop(double stamp, DropReason reason);
+
+  ServiceStats& stats() { return stats_; }
+  const ServiceStats& stats() const { return stats_; }
+  std::size_t odometryBuffered() const { return odometry_.size(); }
+  core::TrackingState lastState() const { return static_cast<core::TrackingState>(last_state_.load()); }
+  std::string lastReason() const;
+  double lastDetectionWall() const { return last_detection_wall_s_; }
+  double lastOdometryWall() const { return last_odometry_wall_s_; }
+  double lastStatusWall() const { return last_status_wall_s_; }
+
+ private:
+  Prior waitForPrior(double stamp, const std::atomic<bool>& running);
+
+  const ServiceConfig& config_;
+  SessionOutput& output_;
+  ServiceStats stats_;
+  OdometryBuffer odometry_;
+  core::Localizer localizer_;                        // process() only
+  std::shared_ptr<const LoadedMap> localizer_map_;   // process() only
+  std::atomic<double> last_detection_wall_s_{0.0};
+  std::atomic<double> last_odometry_wall_s_{0.0};
+  std::atomic<double> last_status_wall_s_{0.0};
+  std::atomic<std::uint8_t> last_state_{0};
+  mutable std::mutex reason_mutex_;
+  std::string last_reason_;
+};
+
+/// Wall-clock seconds of the steady clock (idle and timeout checks).
+double wallSeconds();
+/// The system clock in seconds: the stamp of messages not tied to a frame.
+double systemSeconds();
+
+}  // namespace lanegeo::service

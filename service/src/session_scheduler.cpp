@@ -1,0 +1,115 @@
+#include "lanegeo/service/session_scheduler.hpp"
+
+#include <algorithm>
+
+namespace lanegeo::service {
+
+namespace {
+
+std::size_t workersOrCores(std::size_t workers) {
+  if (workers > 0) return workers;
+  return std::max<std::size_t>(1, std::thread::hardware_concurrency());
+}
+
+}  // namespace
+
+SessionScheduler::SessionScheduler(std::size_t workers, std::size_t queue_size, Process process)
+    : worker_count_(workersOrCores(workers)),
+      queue_size_(std::max<std::size_t>(1, queue_size)),
+      process_(std::move(process)) {}
+
+SessionScheduler::~SessionScheduler() { stop(); }
+
+void SessionScheduler::start() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!threads_.empty()) return;
+  stopping_ = false;
+  for (std::size_t i = 0; i < worker_count_; ++i) threads_.emplace_back([this] { workerLoop(); });
+}
+
+void SessionScheduler::stop() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stopping_ = true;
+  }
+  work_cv_.notify_all();
+  for (auto& t : threads_) {
+    if (t.joinable()) t.join();
+  }
+  threads_.clear();
+}
+
+bool SessionScheduler::push(const std::string& vehicle, QueuedFrame frame) {
+  bool dropped = false;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    Lane& lane = lanes_[vehicle];
+    if (lane.frames.size() >= queue_size_) {
+      lane.frames.pop_front();
+      lane.dropped++;
+      dropped = true;
+    }
+    lane.frames.push_back(std::move(frame));
+    if (lane.waiting || lane.running) return dropped;
+    lane.waiting = true;
+    ready_.push_back(vehicle);
+  }
+  work_cv_.notify_one();
+  return dropped;
+}
+
+std::size_t SessionScheduler::remove(const std::string& vehicle) {
+  std::unique_lock<std::mutex> lock(mutex_);
+  const auto it = lanes_.find(vehicle);
+  if (it == lanes_.end()) return 0;
+  idle_cv_.wait(lock, [&] { return !it->second.running; });
+  const std::size_t discarded = it->second.frames.size();
+  ready_.erase(std::remove(ready_.begin(), ready_.end(), vehicle), ready_.end());
+  lanes_.erase(it);
+  return discarded;
+}
+
+std::uint64_t SessionScheduler::dropped(const std::string& vehicle) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const auto it = lanes_.find(vehicle);
+  return it == lanes_.end() ? 0 : it->second.dropped;
+}
+
+std::size_t SessionScheduler::queued(const std::string& vehicle) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const auto it = lanes_.find(vehicle);
+  return it == lanes_.end() ? 0 : it->second.frames.size();
+}
+
+void SessionScheduler::workerLoop() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  while (true) {
+    // Stop once nothing is queued and no frame runs (a running one may requeue its vehicle).
+    work_cv_.wait(lock, [this] { return !ready_.empty() || (stopping_ && running_ == 0); });
+    if (ready_.empty()) {
+      work_cv_.notify_all();  // let the other workers see the end too
+      return;
+    }
+    const std::string vehicle = std::move(ready_.front());
+    ready_.pop_front();
+    Lane& lane = lanes_.at(vehicle);  // std::map: stable while unlocked
+    lane.waiting = false;
+    lane.running = true;
+    QueuedFrame frame = std::move(lane.frames.front());
+    lane.frames.pop_front();
+    ++running_;
+    lock.unlock();
+    process_(vehicle, std::move(frame));
+    lock.lock();
+    --running_;
+    lane.running = false;
+    if (!lane.frames.empty()) {  // its next frame waits behind the vehicles already ready
+      lane.waiting = true;
+      ready_.push_back(vehicle);
+    }
+    idle_cv_.notify_all();
+    work_cv_.notify_all();
+  }
+}
+
+}  // namespace lanegeo::service

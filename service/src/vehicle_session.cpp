@@ -1,0 +1,114 @@
+#include "lanegeo/service/vehicle_session.hpp"
+
+#include <thread>
+
+namespace lanegeo::service {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+/// The drop reason of a frame the Localizer skipped (frame_used == false).
+DropReason dropReasonOf(core::FrameStatus status) {
+  switch (status) {
+    case core::FrameStatus::InvalidStamp: return DropReason::InvalidStamp;
+    case core::FrameStatus::OutOfOrder: return DropReason::OutOfOrder;
+    case core::FrameStatus::InvalidPrior: return DropReason::InvalidPrior;
+    default: return DropReason::InternalError;
+  }
+}
+
+DropReason dropReasonOf(PriorStatus status) {
+  switch (status) {
+    case PriorStatus::Empty: return DropReason::NoOdometry;
+    case PriorStatus::TooOld: return DropReason::OdometryTooOld;
+    case PriorStatus::Gap: return DropReason::OdometryGap;
+    default: return DropReason::OdometryNotCovered;
+  }
+}
+
+}  // namespace
+
+double wallSeconds() {
+  return std::chrono::duration<double>(Clock::now().time_since_epoch()).count();
+}
+
+double systemSeconds() {
+  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+}
+
+VehicleSession::VehicleSession(const ServiceConfig& config, SessionOutput& output)
+    : config_(config), output_(output), odometry_(config.odometry), localizer_(config.localizer, config.seed) {
+  const double now = wallSeconds();
+  last_detection_wall_s_ = now;
+  last_odometry_wall_s_ = now;
+}
+
+void VehicleSession::onOdometry(const core::StampedPose& pose) {
+  stats_.odometry_received++;
+  switch (odometry_.push(pose)) {
+    case OdometryPush::Accepted: last_odometry_wall_s_ = wallSeconds(); break;
+    case OdometryPush::NonFinite: stats_.odometry_rejected_nonfinite++; break;
+    case OdometryPush::OutOfOrder: stats_.odometry_rejected_out_of_order++; break;
+  }
+}
+
+QueuedFrame VehicleSession::receive(core::DetectionFrame&& frame) {
+  stats_.frames_received++;
+  last_detection_wall_s_ = wallSeconds();
+  return {std::move(frame), Clock::now()};
+}
+
+std::string VehicleSession::lastReason() const {
+  std::lock_guard<std::mutex> lock(reason_mutex_);
+  return last_reason_;
+}
+
+Prior VehicleSession::waitForPrior(double stamp, const std::atomic<bool>& running) {
+  const auto deadline = Clock::now() + std::chrono::duration<double, std::milli>(config_.odometry.wait_ms);
+  Prior prior = odometry_.priorAt(stamp);
+  while (prior.status == PriorStatus::NotCovered && Clock::now() < deadline && running) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    prior = odometry_.priorAt(stamp);
+  }
+  return prior;
+}
+
+void VehicleSession::drop(double stamp, DropReason reason) {
+  stats_.drop(reason);
+  output_.publishStatus(statusOnly(stamp, lastState(), std::string("frame dropped: ") + toString(reason),
+                                   stats_.droppedTotal()));
+  last_status_wall_s_ = wallSeconds();
+}
+
+void VehicleSession::process(QueuedFrame&& queued, const std::shared_ptr<const LoadedMap>& map,
+                             const std::atomic<bool>& running) {
+  // 1 prior at the detection stamp from the odometry buffer (waits, bounded, if needed)
+  const Prior prior = waitForPrior(queued.frame.stamp, running);
+  if (prior.status != PriorStatus::Ok) return drop(queued.frame.stamp, dropReasonOf(prior.status));
+  // 2 the map of this frame: a load_map swap takes effect here, between frames
+  if (map != localizer_map_) {
+    localizer_map_ = map;
+    localizer_.setMap(map ? map->map : nullptr);
+  }
+  // 3 the method
+  core::Frame frame;
+  frame.stamp = queued.frame.stamp;
+  frame.prior = prior.pose;
+  frame.markings = std::move(queued.frame.markings);
+  const core::Estimate e = localizer_.process(frame);
+  if (!e.frame_used) return drop(queued.frame.stamp, dropReasonOf(e.status));
+  // 4 outputs, stamped with the detection stamp
+  stats_.frames_processed++;
+  if (e.pose_valid) output_.publishPose(e);
+  output_.publishStatus(statusFromEstimate(e, stats_.droppedTotal()));
+  last_state_ = static_cast<std::uint8_t>(e.state);
+  {
+    std::lock_guard<std::mutex> lock(reason_mutex_);
+    last_reason_ = e.reason;
+  }
+  last_status_wall_s_ = wallSeconds();
+  stats_.recordLatency(std::chrono::duration<double, std::milli>(Clock::now() - queued.received).count());
+}
+
+}  // namespace lanegeo::service

@@ -1,0 +1,163 @@
+// The fleet service against a fake fleet edge, without DDS: admission (pattern,
+// max_vehicles), per-vehicle poses equal to the Localizer run directly on each vehicle's
+// drive, one shared map, and the retirement of silent vehicles (their entities deleted).
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <filesystem>
+#include <map>
+
+#include "fake_edge.hpp"
+#include "lanegeo/io/map_writer.hpp"
+#include "lanegeo/service/fleet_node.hpp"
+#include "lanegeo/service/fleet_service.hpp"
+#include "lanegeo/sim/scenarios.hpp"
+#include "reference_poses.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace lanegeo;
+
+constexpr std::size_t kFrames = 25;
+
+/// One vehicle's entities: a FakeEdge for what it publishes; counts its deletion.
+struct FakeVehicle : service::SessionOutput {
+  FakeVehicle(test::FakeEdge& out, std::atomic<int>& deleted) : out_(out), deleted_(deleted) {}
+  ~FakeVehicle() override { deleted_++; }
+  void publishPose(const core::Estimate& e) override { out_.publishPose(e); }
+  void publishStatus(const service::StatusReport& s) override { out_.publishStatus(s); }
+  test::FakeEdge& out_;
+  std::atomic<int>& deleted_;
+};
+
+class FakeFleetEdge : public service::FleetEdge {
+ public:
+  explicit FakeFleetEdge(service::FleetCallbacks fleet_cb) : callbacks(std::move(fleet_cb)) {}
+  std::unique_ptr<service::SessionOutput> addVehicle(const std::string& ns, service::VehicleCallbacks cb) override {
+    std::lock_guard<std::mutex> lock(mutex);
+    auto& v = vehicles[ns];
+    if (!v) v = std::make_unique<test::FakeEdge>(service::EdgeCallbacks{cb.on_odometry, cb.on_detections, {}});
+    v->callbacks.on_odometry = cb.on_odometry;
+    v->callbacks.on_detections = cb.on_detections;
+    return std::make_unique<FakeVehicle>(*v, deleted);
+  }
+  void publishDiagnostics(const std::vector<service::DiagnosticsReport>&) override {}
+  bool sendReply(const service::RequestId&, const service::MapReply&, std::chrono::milliseconds) override {
+    return true;
+  }
+  std::string describe() const override { return "fake fleet edge"; }
+  test::FakeEdge* vehicle(const std::string& ns) {
+    std::lock_guard<std::mutex> lock(mutex);
+    const auto it = vehicles.find(ns);
+    return it == vehicles.end() ? nullptr : it->second.get();
+  }
+
+  service::FleetCallbacks callbacks;
+  std::mutex mutex;
+  std::map<std::string, std::unique_ptr<test::FakeEdge>> vehicles;
+  std::atomic<int> deleted{0};
+};
+
+/// Polls `done` every 10 ms for at most `timeout`.
+template <class Done>
+bool eventually(Done done, std::chrono::milliseconds timeout = std::chrono::seconds(20)) {
+  const auto end = std::chrono::steady_clock::now() + timeout;
+  while (!done()) {
+    if (std::chrono::steady_clock::now() > end) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return true;
+}
+
+TEST(FleetAdmission, AllowListOrPattern) {
+  service::FleetConfig f;
+  EXPECT_TRUE(service::admitsVehicle(f, "/anything"));
+  f.vehicles = {"car7", "/bus/line3"};
+  EXPECT_TRUE(service::admitsVehicle(f, "/car7"));
+  EXPECT_TRUE(service::admitsVehicle(f, "/bus/line3"));
+  EXPECT_FALSE(service::admitsVehicle(f, "/car8"));
+  f.pattern = "car[0-9]+";
+  EXPECT_TRUE(service::admitsVehicle(f, "/car8"));
+  EXPECT_FALSE(service::admitsVehicle(f, "/car8x"));  // whole name
+}
+
+TEST(FleetDiscovery, VehicleNamespaceOfALaneMarkingsTopic) {
+  EXPECT_EQ(service::vehicleNamespaceOf("rt/car17/lane_markings"), "/car17");
+  EXPECT_EQ(service::vehicleNamespaceOf("rt/fleet/car17/lane_markings"), "/fleet/car17");
+  EXPECT_EQ(service::vehicleNamespaceOf("rt/lane_markings"), "");  // no namespace
+  EXPECT_EQ(service::vehicleNamespaceOf("rt/car17/odometry"), "");
+  EXPECT_EQ(service::vehicleNamespaceOf("rt/9car/lane_markings"), "");  // malformed
+}
+
+TEST(FleetService, ServesEachVehicleAsTheLocalizerAloneAndRetiresTheSilent) {
+  const fs::path root = fs::temp_directory_path() / ("lanegeo_fleet_" + std::to_string(getpid()));
+  fs::remove_all(root);
+  fs::create_directories(root);
+  const io::Projection local{io::Projection::Type::Local, {49.0, 8.4}};
+  // Two vehicles over the same map: car1 from the start of the drive, car2 from frame 40
+  // on (a different stream of frames; its session starts fresh there).
+  const sim::SimulatedDrive drive = sim::simulateScenario("rural", 7);
+  const std::map<std::string, std::size_t> first_frame = {{"/car1", 0}, {"/car2", 40}};
+  io::writeMap((root / "map.osm").string(), drive.map, {local, io::MapFormat::Osm});
+  service::ServiceConfig config;
+  config.maps.allowed_dirs = {root.string()};
+  config.maps.projection = local;
+  config.maps.startup = (root / "map.osm").string();
+  config.diagnostics_period_s = 0.2;
+  config.workers = 2;
+  // Wall-clock safety nets off: with frames of two vehicles solved at once on a loaded
+  // machine they would cut a solve short, and the poses would depend on timing.
+  config.localizer.dcsac.time_budget_ms = 1e6;
+  config.localizer.graph.max_solver_time_s = 1e3;
+  config.fleet.enabled = true;
+  config.fleet.pattern = "car[0-9]+";
+  config.fleet.max_vehicles = 2;
+  config.fleet.idle_timeout_s = 2.0;
+  service::MapRequest request;  // the reference's copy of the map
+  request.url = config.maps.startup;
+  const auto map = service::loadMap(request, config.maps, config.localizer.map).map;
+  FakeFleetEdge* edge = nullptr;
+  service::FleetService fleet(config, [&](const service::ServiceConfig&, service::FleetCallbacks cb) {
+    auto e = std::make_unique<FakeFleetEdge>(std::move(cb));
+    edge = e.get();
+    return e;
+  });
+  fleet.start();
+  for (const char* ns : {"/car1", "/truck", "/car2", "/car3"}) edge->callbacks.on_vehicle_seen(ns);
+  ASSERT_TRUE(eventually([&] { return fleet.vehicles().size() == 2 && fleet.counters().vehicles_refused == 2; }));
+  EXPECT_EQ(fleet.vehicles(), (std::vector<std::string>{"/car1", "/car2"}));  // car3: beyond max
+  for (const auto& [ns, first] : first_frame) {
+    for (const auto& p : drive.odometry) edge->vehicle(ns)->callbacks.on_odometry(p);
+  }
+  // Both vehicles' frames interleaved, each vehicle closed-loop.
+  for (std::size_t i = 0; i < kFrames; ++i) {
+    for (const auto& [ns, first] : first_frame) {
+      auto frame = drive.detections[first + i];
+      edge->vehicle(ns)->callbacks.on_detections(std::move(frame));
+    }
+    for (const auto& [ns, first] : first_frame) {
+      auto* v = edge->vehicle(ns);
+      ASSERT_TRUE(v->waitUntil([&] { return v->statuses.size() >= i + 1; })) << ns << " frame " << i;
+    }
+  }
+  for (const auto& [ns, first] : first_frame) {
+    SCOPED_TRACE(ns);
+    const auto expected = test::referencePoses(drive, config, map->map, kFrames, first);
+    ASSERT_FALSE(expected.empty());
+    auto* v = edge->vehicle(ns);
+    std::lock_guard<std::mutex> lock(v->mutex);
+    test::expectSamePoses(v->poses, expected);
+    EXPECT_EQ(fleet.vehicleStats(ns)->frames_processed, kFrames);
+    EXPECT_EQ(fleet.vehicleStats(ns)->droppedTotal(), 0U);
+  }
+  // Silent from now on: both retired after idle_timeout_s, their entities deleted.
+  ASSERT_TRUE(eventually([&] { return fleet.vehicles().empty(); }));
+  EXPECT_EQ(edge->deleted, 2);
+  EXPECT_EQ(fleet.counters().vehicles_retired, 2U);
+  fleet.stop();
+  fs::remove_all(root);
+}
+
+}  // namespace

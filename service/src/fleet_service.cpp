@@ -195,12 +195,12 @@ void FleetService::publishDiagnostics() {
                   {"vehicles_retired", std::to_string(counters_.vehicles_retired.load())},
                   {"vehicles_refused", std::to_string(counters_.vehicles_refused.load())},
                   {"workers", std::to_string(scheduler_.workerCount())},
-                  {"frames_processed", std::to_string(processed)},
-                  {"frames_dropped", std::to_string(dropped)},
+                  {"fleet_frames_processed", std::to_string(processed)},
+                  {"fleet_frames_dropped", std::to_string(dropped)},
                   {"map_path", map ? map->path : ""},
                   {"map_requests", std::to_string(fleet_stats_.map_requests.load())},
                   {"map_requests_failed", std::to_string(fleet_stats_.map_requests_failed.load())}};
-  reports.push_back(std::move(fleet));  // last: its totals win for readers merging the keys
+  reports.push_back(std::move(fleet));
   edge_->publishDiagnostics(reports);
 }
 

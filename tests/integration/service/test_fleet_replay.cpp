@@ -38,7 +38,9 @@ TEST(FleetReplay, EveryVehicleGetsTheTrajectoryOfItsOfflineRun) {
                                  "--seed", std::to_string(k), "--out", ds},
                                 tmp.path(), std::chrono::seconds(60));
     ASSERT_EQ(sim.exit_code, 0) << sim.out << sim.err;
-    if (k > 1) ASSERT_EQ(fileText(ds + "/map.osm"), fileText(datasets[0] + "/map.osm"));
+    if (k > 1) {
+      ASSERT_EQ(fileText(ds + "/map.osm"), fileText(datasets[0] + "/map.osm"));
+    }
     datasets.push_back(ds);
   }
   ServiceConfigSpec spec;
@@ -77,11 +79,11 @@ TEST(FleetReplay, EveryVehicleGetsTheTrajectoryOfItsOfflineRun) {
             << " s (replays started to last pose)\n";
 
   const auto d = waitForDiagnostics(
-      domain, [](const auto& m) { return counter(m, "frames_processed") >= kVehicles * kFramesPerVehicle; },
+      domain, [](const auto& m) { return counter(m, "fleet_frames_processed") >= kVehicles * kFramesPerVehicle; },
       std::chrono::seconds(10));
   EXPECT_EQ(counter(d, "vehicles"), static_cast<std::uint64_t>(kVehicles));
-  EXPECT_EQ(counter(d, "frames_processed"), static_cast<std::uint64_t>(kVehicles * kFramesPerVehicle));
-  EXPECT_EQ(counter(d, "frames_dropped"), 0U);
+  EXPECT_EQ(counter(d, "fleet_frames_processed"), static_cast<std::uint64_t>(kVehicles * kFramesPerVehicle));
+  EXPECT_EQ(counter(d, "fleet_frames_dropped"), 0U);
 
   for (int k = 1; k <= kVehicles; ++k) {
     const std::string car = "car" + std::to_string(k);

@@ -202,6 +202,11 @@ std::uint64_t counter(const std::map<std::string, std::string>& d, const std::st
   return it == d.end() ? 0 : std::stoull(it->second);
 }
 
+void appendNoTimeBudgets(const std::string& config_path) {
+  std::ofstream(config_path, std::ios::app)
+      << "localizer:\n  dcsac:\n    time_budget_ms: 1000000\n  graph:\n    max_solver_time_s: 1000\n";
+}
+
 void simulateDataset(const std::string& scenario, std::uint64_t seed, const std::string& dir) {
   const auto r = runCommand({binDir() + "/lanegeo", "sim", scenario, "--seed", std::to_string(seed),
                              "--out", dir},

@@ -121,6 +121,11 @@ std::map<std::string, std::string> waitForDiagnostics(std::uint32_t domain, Pred
 /// A counter of the diagnostics (0 when absent).
 std::uint64_t counter(const std::map<std::string, std::string>& diagnostics, const std::string& key);
 
+/// Appends a `localizer:` section that turns the method's wall-clock safety nets off
+/// (dcsac.time_budget_ms, graph.max_solver_time_s): a test comparing the service with
+/// `lanegeo run --config` on this file then does not depend on the machine's load.
+void appendNoTimeBudgets(const std::string& config_path);
+
 /// `lanegeo sim SCENARIO --seed SEED --out DIR` (a dataset directory with map.osm).
 void simulateDataset(const std::string& scenario, std::uint64_t seed, const std::string& dir);
 

@@ -51,9 +51,8 @@ TEST(FleetReplay, EveryVehicleGetsTheTrajectoryOfItsOfflineRun) {
   writeServiceConfig(tmp / "lanegeo.yaml", spec);
   // The method's wall-clock safety nets off, for the service and `lanegeo run` alike: with
   // many vehicles on two cores they would cut solves short and the poses would depend on
-  // timing (one vehicle alone stays within them).
-  std::ofstream(tmp / "lanegeo.yaml", std::ios::app)
-      << "localizer:\n  dcsac:\n    time_budget_ms: 1000000\n  graph:\n    max_solver_time_s: 1000\n";
+  // timing.
+  appendNoTimeBudgets(tmp / "lanegeo.yaml");
   const std::uint32_t domain = serviceTestDomain();
   ServiceUnderTest service(tmp / "lanegeo.yaml", tmp.path(), domain);
   ASSERT_TRUE(service.started()) << service.log();

@@ -51,6 +51,10 @@ std::set<std::string> shmFiles() {
 TEST(ServiceReplay, SameTrajectoryAsOfflineRunAndEveryFrameAccountedFor) {
   TempDir tmp;
   const std::string ds = simulateServedDataset(tmp, "rural", 3);
+  // Wall-clock safety nets off for the service and `lanegeo run` alike, so the comparison
+  // does not depend on the machine's load (under load 7-12 they cut solves short: 0.17 m
+  // and 0.45 m apart in two runs on the shared 2-core machine).
+  appendNoTimeBudgets(tmp / "lanegeo.yaml");
   const std::uint32_t domain = serviceTestDomain();
   ServiceUnderTest service(tmp / "lanegeo.yaml", tmp.path(), domain);
   ASSERT_TRUE(service.started()) << service.log();
@@ -60,7 +64,7 @@ TEST(ServiceReplay, SameTrajectoryAsOfflineRunAndEveryFrameAccountedFor) {
   for (const auto& a : clientArgs(domain)) replay.push_back(a);
   const auto r = runCommand(replay, tmp.path(), std::chrono::seconds(180));
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
-  const auto offline = runCommand({binDir() + "/lanegeo", "run", ds, "--out", tmp / "run"},
+  const auto offline = runCommand({binDir() + "/lanegeo", "run", ds, "--config", tmp / "lanegeo.yaml", "--out", tmp / "run"},
                                   tmp.path(), std::chrono::seconds(180));
   ASSERT_EQ(offline.exit_code, 0) << offline.out << offline.err;
 

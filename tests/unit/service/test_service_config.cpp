@@ -73,6 +73,32 @@ TEST_F(ServiceConfigTest, ErrorsNameTheKeyAndTheLine) {
   EXPECT_NE(e.find("0..232"), std::string::npos) << e;
 }
 
+TEST_F(ServiceConfigTest, FleetSectionIsOffByDefaultAndChecked) {
+  const auto d = lanegeo::service::loadServiceConfig(write("service: {}\n"));
+  EXPECT_FALSE(d.fleet.enabled);
+  EXPECT_EQ(d.workers, 0U);
+  EXPECT_EQ(d.fleet.max_vehicles, 1000U);
+  EXPECT_EQ(d.fleet.idle_timeout_s, 30.0);
+  const auto c = lanegeo::service::loadServiceConfig(write(
+      "service:\n  workers: 3\n  fleet:\n    enabled: true\n    vehicles: [car1, /car2]\n"
+      "    pattern: \"car[0-9]+\"\n    max_vehicles: 50\n    idle_timeout_s: 5\n"));
+  EXPECT_TRUE(c.fleet.enabled);
+  EXPECT_EQ(c.workers, 3U);
+  EXPECT_EQ(c.fleet.vehicles, (std::vector<std::string>{"car1", "/car2"}));
+  EXPECT_EQ(c.fleet.pattern, "car[0-9]+");
+  EXPECT_EQ(c.fleet.max_vehicles, 50U);
+  EXPECT_EQ(c.fleet.idle_timeout_s, 5.0);
+  std::string e = errorOf("service:\n  fleet:\n    pattern: \"car[\"\n");
+  EXPECT_NE(e.find("service.fleet.pattern"), std::string::npos) << e;
+  EXPECT_NE(e.find("bad regular expression"), std::string::npos) << e;
+  e = errorOf("service:\n  fleet:\n    vehicles: [car-1]\n");
+  EXPECT_NE(e.find("service.fleet.vehicles"), std::string::npos) << e;
+  e = errorOf("service:\n  fleet:\n    idle_timeout_s: 0\n");
+  EXPECT_NE(e.find("must be > 0"), std::string::npos) << e;
+  e = errorOf("service:\n  fleet:\n    enable: true\n");
+  EXPECT_NE(e.find("service.fleet.enable"), std::string::npos) << e;
+}
+
 TEST_F(ServiceConfigTest, MissingFileIsAnError) {
   EXPECT_THROW(lanegeo::service::loadServiceConfig((dir_ / "none.yaml").string()), lanegeo::io::IoError);
 }

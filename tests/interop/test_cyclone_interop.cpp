@@ -52,6 +52,9 @@ void writeCycloneInput(const std::string& dataset_dir, const std::string& path) 
 TEST(CycloneInterop, PosesMatchLanegeosOwnClient) {
   TempDir tmp;
   const std::string ds = simulateServedDataset(tmp, "rural", 7);
+  // Both runs of the service without the wall-clock budgets: their poses must not depend
+  // on the machine's load (service_test_support.hpp).
+  appendNoTimeBudgets(tmp / "lanegeo.yaml");
   const std::uint32_t domain = serviceTestDomain();
 
   {  // lanegeo's own client against a fresh service.

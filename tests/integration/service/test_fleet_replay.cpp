@@ -4,6 +4,8 @@
 // dataset (closed loop, no drops), and /diagnostics counts every vehicle.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -97,10 +99,12 @@ TEST(FleetReplay, EveryVehicleGetsTheTrajectoryOfItsOfflineRun) {
     ASSERT_GT(dds_poses.size(), static_cast<std::size_t>(kFramesPerVehicle * 9 / 10));
     // The replay sent the first kFramesPerVehicle frames: compare with that prefix (the
     // method is causal, so the offline poses of those frames do not depend on later ones).
-    run_poses.resize(dds_poses.size());
+    // Every pose received is matched by stamp; a pose lost on the way to the recorder
+    // (tolerated above) may be any of them, not only the last.
+    run_poses.resize(std::min(run_poses.size(), static_cast<std::size_t>(kFramesPerVehicle)));
     std::size_t matched = 0;
     const double worst = maxPositionDifference(dds_poses, run_poses, &matched);
-    EXPECT_EQ(matched, run_poses.size());
+    EXPECT_EQ(matched, dds_poses.size());
     EXPECT_LE(worst, 1e-3) << "largest |p_dds - p_run| over " << matched << " poses";
   }
   EXPECT_EQ(service.process().terminate(), std::optional<int>(0)) << service.log();

@@ -43,7 +43,11 @@ void DetectionHistory::push(double stamp, const Pose2& prior, const Pose2& estim
   while (frames_.size() > config_.max_frames ||
          (frames_.size() > 1 && stamp - frames_.front().stamp > config_.window_s))
     frames_.pop_front();
-  while (frames_.size() > 1 && travelM() > config_.max_travel_m) frames_.pop_front();
+  double travel = travelM();  // each pass drops the oldest segment of the track
+  while (frames_.size() > 1 && travel > config_.max_travel_m) {
+    travel -= (frames_[1].estimate.translation() - frames_[0].estimate.translation()).norm();
+    frames_.pop_front();
+  }
 }
 
 double DetectionHistory::travelM() const {

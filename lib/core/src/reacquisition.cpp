@@ -71,7 +71,9 @@ std::vector<Cell> box(long n_yaw, long n_t) {
 /// the best, best first.
 std::vector<Hypothesis> score(const std::vector<DalmrPoint>& pts, const Eigen::Vector2d& c,
                               const Pose2& predicted, const Lattice& g, const std::vector<Cell>& cells,
-                              const DistanceField& field, double margin_sum, std::size_t* scored) {
+                              const DistanceField& field, double tau, double margin_sum,
+                              std::size_t* scored) {
+  const auto cap2 = static_cast<float>(tau * tau);
   std::vector<Hypothesis> near;
   double best = std::numeric_limits<double>::infinity();
   const Eigen::Matrix2d rp = predicted.rotation();
@@ -96,7 +98,7 @@ std::vector<Hypothesis> score(const std::vector<DalmrPoint>& pts, const Eigen::V
     const double bound = best + margin_sum;
     double sum = 0.0;
     for (std::size_t k = 0; k < pts.size() && sum <= bound; ++k)
-      sum += static_cast<double>(field.distanceSquared(w[k] + dw, pts[k].type));
+      sum += static_cast<double>(field.distanceSquared(w[k] + dw, pts[k].type, cap2));
     ++*scored;
     if (sum > bound) continue;
     near.push_back({sum, yaw, g.t0 + dt});
@@ -163,9 +165,10 @@ ReacquisitionResult reacquire(const std::vector<DalmrPoint>& all_points, const L
   g1.step = 2.0 * g.step;
   g1.yaw_step = 2.0 * g.yaw_step;
   const double tau1 = 3.0 * tau;
-  field.build(map, predicted.translation(), radius, cfg.field_cell_m, tau1);
+  // One field for the whole attempt, built with the largest τ; each level caps it at its own.
+  field.build(map, predicted.translation(), radius, cfg.field_cell_m, std::max(tau1, cfg.fine_inlier_m));
   const std::vector<Hypothesis> seeds = score(pts, c, predicted, g1, box((n_yaw + 1) / 2, (n_t + 1) / 2),
-                                              field, 2.0 * cfg.ambiguity_margin * np * tau1 * tau1,
+                                              field, tau1, 2.0 * cfg.ambiguity_margin * np * tau1 * tau1,
                                               &r.hypotheses);
   r.seeds = seeds.size();
   std::vector<Cell> cells;
@@ -180,10 +183,9 @@ ReacquisitionResult reacquire(const std::vector<DalmrPoint>& all_points, const L
   }
   std::sort(cells.begin(), cells.end());
   cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
-  field.build(map, predicted.translation(), radius, cfg.field_cell_m, tau);
   const double tau2 = tau * tau;
   const std::vector<Hypothesis> near =
-      score(pts, c, predicted, g, cells, field, cfg.ambiguity_margin * np * tau2, &r.hypotheses);
+      score(pts, c, predicted, g, cells, field, tau, cfg.ambiguity_margin * np * tau2, &r.hypotheses);
   if (near.empty()) {
     r.reason = "no hypothesis scored";
     return r;
@@ -207,9 +209,9 @@ ReacquisitionResult reacquire(const std::vector<DalmrPoint>& all_points, const L
     }
   }
   Hypothesis chosen = best;
+  Eigen::Vector2d u = Eigen::Vector2d::UnitX();  // the ridge direction, when there is one
   if (distinct) {
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(spread);
-    const Eigen::Vector2d u = es.eigenvectors().col(1);  // largest eigenvalue
+    u = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(spread).eigenvectors().col(1);  // largest
     double best_along = std::numeric_limits<double>::infinity();
     for (const Hypothesis& h : near) {
       const Eigen::Vector2d v = h.t - best.t;
@@ -234,17 +236,14 @@ ReacquisitionResult reacquire(const std::vector<DalmrPoint>& all_points, const L
   f.t0 = chosen.t;
   f.step = cfg.fine_step_m;
   f.yaw_step = g.yaw_step / 4.0;
-  field.build(map, predicted.translation(), radius, cfg.field_cell_m, cfg.fine_inlier_m);
   const std::vector<Hypothesis> fine =
       score(pts, c, predicted, f, box(g.yaw_step > 0.0 ? 4 : 0, static_cast<long>(std::ceil(g.step / f.step))),
-            field, 0.0, &r.hypotheses);
+            field, cfg.fine_inlier_m, 0.0, &r.hypotheses);
   if (!fine.empty() && !r.along_track_free) chosen = fine.front();
   if (!fine.empty() && r.along_track_free) {
     // Keep the along-track position of the coarse choice: only the fine yaw and the fine
     // shift across u are taken (the ridge is flat along u).
     chosen.yaw = fine.front().yaw;
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(spread);
-    const Eigen::Vector2d u = es.eigenvectors().col(1);
     const Eigen::Vector2d dv = fine.front().t - chosen.t;
     chosen.t += dv - u * u.dot(dv);
   }

@@ -12,6 +12,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <vector>
@@ -26,15 +27,16 @@ class DistanceField {
   /// `cell_m`; distances are truncated at `tau_m`. Reuses its buffers.
   void build(const LaneMap& map, const Eigen::Vector2d& centre, double radius_m, double cell_m,
              double tau_m);
-  /// Squared distance (m², ≤ τ²) from world point p to the nearest compatible marking;
-  /// τ² outside the grid or when nothing is within τ.
-  float distanceSquared(const Eigen::Vector2d& p, MarkingType detection_type) const {
+  /// Squared distance (m²) from world point p to the nearest compatible marking, truncated
+  /// at cap2 (m², at most τ²: one field built with the largest τ serves every smaller one);
+  /// cap2 outside the grid or when nothing is within √cap2.
+  float distanceSquared(const Eigen::Vector2d& p, MarkingType detection_type, float cap2) const {
     const double fx = (p.x() - origin_.x()) * inv_cell_;
     const double fy = (p.y() - origin_.y()) * inv_cell_;
     if (!(fx >= 0.0 && fy >= 0.0 && fx < static_cast<double>(n_) && fy < static_cast<double>(n_)))
-      return tau2_;
+      return cap2;
     const std::size_t c = static_cast<std::size_t>(fy) * n_ + static_cast<std::size_t>(fx);
-    return fields_[classOf(detection_type)][c];
+    return std::min(fields_[classOf(detection_type)][c], cap2);
   }
   float tauSquared() const { return tau2_; }
   std::size_t mapPoints() const { return map_points_; }

@@ -1,5 +1,7 @@
 // `lanegeo sim`: simulates a drive (a named scenario, or a drive over a map file) with a
 // noise profile and writes it as a dataset directory (shared/docs/dataset-format.md).
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <stdexcept>
@@ -86,7 +88,9 @@ void runSim(const SimOptions& o) {
   writeDataset(drive, name, origin, o.out_dir);
   for (const auto& w : drive.warnings) std::cerr << "lanegeo sim: warning: " << w << "\n";
   std::cout << "wrote " << o.out_dir << ": " << name << ", " << drive.groundtruth.size()
-            << " frames, " << drive.driven_length_m / 1000.0 << " km driven"
+            << " frames, " << drive.driven_length_m / 1000.0 << " km driven, "
+            << std::lround(100.0 * drive.marked_length_m / std::max(1.0, drive.driven_length_m))
+            << " % of it along painted markings"
             << (drive.stopped_early ? " (stopped early: the lane graph ended)" : "") << "\n";
 }
 

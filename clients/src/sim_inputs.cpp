@@ -3,9 +3,7 @@
 #include <stdexcept>
 
 #include "lanegeo/io/map_loader.hpp"
-#include "lanegeo/sim/detection_model.hpp"
-#include "lanegeo/sim/drive_simulator.hpp"
-#include "lanegeo/sim/map_digitising.hpp"
+#include "lanegeo/sim/map_drive.hpp"
 #include "lanegeo/sim/noise_profiles.hpp"
 #include "lanegeo/sim/scenarios.hpp"
 
@@ -55,19 +53,13 @@ sim::SimulatedDrive simulateOverMap(const MapDriveOptions& o, std::uint64_t seed
   io::MapLoadOptions load;
   load.projection = {io::Projection::Type::Utm, o.origin};
   const io::MapData map = io::loadMap(o.map_path, load);
-  sim::DriveConfig drive;
-  drive.route.length_km = o.length_km;
-  drive.dash_patterns.fallback = (o.dashes == "motorway") ? sim::kMotorwayDashes
-                                                          : sim::kUrbanDashes;
-  drive.speed.default_speed_limit_mps = o.speed_limit_kmh / 3.6;
-  drive.noise = sim::noiseProfile(o.noise);
-  sim::SimulatedDrive out = sim::simulateDrive(map, drive, seed);
-  if (o.aerial) {  // the same seed: the dashes the detections show
-    const sim::DetectionSimulator detector(out.map, drive.dash_patterns, drive.noise.detections, seed);
-    out.map = sim::withDigitisedEnds(detector.mapWithPaintedDashes(), sim::kAerialEndNoiseSigmaM, seed);
-  }
-  for (const auto& w : map.warnings) out.warnings.push_back("map: " + w);
-  return out;
+  sim::MapDriveSpec spec;
+  spec.length_km = o.length_km;
+  spec.motorway_dashes = o.dashes == "motorway";
+  spec.speed_limit_kmh = o.speed_limit_kmh;
+  spec.noise = o.noise;
+  spec.aerial = o.aerial;
+  return sim::simulateMapDrive(map, spec, seed);
 }
 
 std::optional<ScenarioSpec> parseScenarioSpec(const std::string& spec) {

@@ -17,6 +17,7 @@ add_library(lanegeo_sim
   src/noise_profiles.cpp
   src/map_digitising.cpp
   src/drive_simulator.cpp
+  src/map_drive.cpp
   src/scenarios.cpp
 )
 # The simulator is the judge of the method: it uses only the shared header-only types of

@@ -66,6 +66,7 @@ SimulatedDrive simulateDrive(const io::MapData& map, const DriveConfig& config, 
   drive.groundtruth = traj.poses;
   drive.route_lane_ids = route.lane_ids;
   drive.driven_length_m = route.length_m;
+  drive.marked_length_m = route.marked_length_m;
   drive.stopped_early = route.stopped_early;
   drive.turnarounds = route.turnarounds;
   drive.warnings = route.warnings;

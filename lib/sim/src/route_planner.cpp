@@ -12,6 +12,7 @@ namespace {
 using geom::Vec2;
 constexpr double kTurnaroundMinArmM = 5.0;  // a turnaround swings at least this far out
 constexpr double kMarkedTier = 0.2;         // lanes with less marked length count as unmarked
+constexpr double kGoodMarkedShare = 0.8;    // a random start this marked is kept at once
 
 double headingSpread(const LaneGraph& g, const std::vector<std::size_t>& succ) {
   double spread = 0.0;
@@ -176,10 +177,15 @@ PlannedRoute planRoute(const io::MapData& map, const RouteConfig& config,
                               : anywhere.empty() ? rng.index(g.traversals.size())
                                                  : anywhere[rng.index(anywhere.size())];
     PlannedRoute r = driveFrom(g, start, config, junction_min_heading_spread_deg, rng);
-    const bool better = attempt == 0 || (config.prefer_marked_lanes ? r.marked_length_m > best.marked_length_m
-                                                                     : r.length_m > best.length_m);
-    if (better) best = std::move(r);
-    if (!best.stopped_early) break;
+    // The most marked route (prefer_marked_lanes), else the longest; on a tie, one that
+    // reaches the length. A route that reaches it along markings for kGoodMarkedShare of
+    // its length ends the search (the first one to reach it may run mostly unmarked).
+    const auto key = [&](const PlannedRoute& x) {
+      return std::make_pair(config.prefer_marked_lanes ? x.marked_length_m : x.length_m, x.stopped_early ? 0 : 1);
+    };
+    if (attempt == 0 || key(r) > key(best)) best = std::move(r);
+    if (best.stopped_early) continue;
+    if (!config.prefer_marked_lanes || best.marked_length_m >= kGoodMarkedShare * best.length_m) break;
   }
   if (best.stopped_early) {
     best.warnings.push_back("route: no start among " + std::to_string(config.max_start_attempts) +

@@ -4,26 +4,63 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <stdexcept>
 
 #include "lanegeo/eval/localizer_step.hpp"
 #include "lanegeo/eval/offline_runner.hpp"
 #include "lanegeo/eval/parallel_for.hpp"
+#include "lanegeo/io/map_loader.hpp"
+#include "lanegeo/sim/map_drive.hpp"
 #include "lanegeo/sim/scenarios.hpp"
 
 namespace lanegeo::regression {
 namespace {
 
+std::string dataDir() {
+  if (const char* env = std::getenv("LANEGEO_DATA_DIR")) return env;
+  if (const char* src = std::getenv("LANEGEO_SOURCE_DIR")) return std::string(src) + "/../shared/data";
+  return "../shared/data";
+}
+
+sim::SimulatedDrive simulate(const DriveCase& drive, std::uint64_t seed) {
+  if (!drive.scenario.empty()) {
+    sim::ScenarioOptions options;
+    options.length_km = drive.length_km;
+    return sim::simulateScenario(drive.scenario, seed, options);
+  }
+  io::MapLoadOptions load;
+  load.projection = {io::Projection::Type::Utm, {49.0, 8.4}};
+  const io::MapData map = io::loadMap(dataDir() + "/" + drive.map_file, load);
+  sim::MapDriveSpec spec;
+  spec.length_km = drive.length_km;
+  spec.speed_limit_kmh = drive.speed_limit_kmh;
+  spec.noise = "envelope";
+  spec.aerial = !drive.hd_map;
+  return sim::simulateMapDrive(map, spec, seed);
+}
+
+double longestLost(const std::vector<eval::FrameRecord>& frames) {
+  double longest = 0.0, since = 0.0;
+  bool lost = false;
+  for (const eval::FrameRecord& f : frames) {
+    const bool now = f.state.rfind("LOST", 0) == 0;
+    if (now && !lost) since = f.stamp;
+    if (now) longest = std::max(longest, f.stamp - since);
+    lost = now;
+  }
+  return longest;
+}
+
 SeedResult runOne(const DriveCase& drive, std::uint64_t seed, const core::LocalizerConfig& config) {
-  sim::ScenarioOptions options;
-  options.length_km = drive.length_km;
-  const sim::SimulatedDrive d = sim::simulateScenario(drive.scenario, seed, options);
+  const sim::SimulatedDrive d = simulate(drive, seed);
   const eval::LocalizerSteps steps(d.map.markings);
   const eval::OfflineRunResult run =
       eval::runOffline(d.odometry, eval::frameSourceOf(d.detections), steps.make(config));
   SeedResult r;
   r.seed = seed;
   r.frames = d.groundtruth.size();
+  r.longest_lost_s = longestLost(run.frames);
   r.method = eval::evaluateTrajectory(run.estimate, run.estimate_covariance, d.groundtruth);
   r.odometry = eval::evaluateTrajectory(d.odometry, d.groundtruth);
   r.method.frames.clear();  // per-frame errors are not needed past this point
@@ -98,8 +135,10 @@ std::string renderSpreadTable(const DriveResults& r) {
       {"95 % ellipse share", [](const SeedResult& s) { return s.method.ellipse95_share; }, 3},
       {"mean NEES", [](const SeedResult& s) { return s.method.nees_mean; }, 2},
       {"coverage", [](const SeedResult& s) { return s.method.coverage; }, 3},
+      {"longest LOST (s)", [](const SeedResult& s) { return s.longest_lost_s; }, 1},
   };
-  std::string out = "#### " + r.drive.name + " (" + r.drive.scenario + ", " +
+  const std::string what = r.drive.scenario.empty() ? r.drive.map_file : r.drive.scenario;
+  std::string out = "#### " + r.drive.name + " (" + what + ", " +
                     std::to_string(r.seeds.size()) + " seeds, " + fixed(r.wall_time_s, 1) + " s)\n\n" +
                     "| figure | median | min (seed) | max (seed) |\n| --- | ---: | ---: | ---: |\n";
   for (const Row& row : rows) {

@@ -17,9 +17,13 @@ namespace lanegeo::regression {
 
 struct DriveCase {
   std::string name;      // test name, e.g. "urban_aerial"
-  std::string scenario;  // BASE-STYLE+NOISE (sim/scenarios.hpp)
+  std::string scenario;  // BASE-STYLE+NOISE (sim/scenarios.hpp); empty: a drive over map_file
   double length_km = 0.0;  // cut of the scenario (0: its full length)
   bool hd_map = false;   // dashed lines whole (the HD-style targets apply)
+  // A drive over a shared map (LANEGEO_DATA_DIR) with the envelope noise, aerial-style
+  // unless hd_map; UTM origin 49.0, 8.4 (the Karlsruhe example's, shared/data/README.md).
+  std::string map_file;
+  double speed_limit_kmh = 50.0;  // on every lane of map_file
 };
 
 // gtest prints a case by its name instead of a byte dump.
@@ -30,6 +34,7 @@ struct SeedResult {
   eval::TrajectoryErrors method;    // the preset, with its covariance
   eval::TrajectoryErrors odometry;  // the prior
   std::size_t frames = 0;
+  double longest_lost_s = 0.0;  // longest run of frames in state LOST (s)
 };
 
 struct DriveResults {

@@ -24,12 +24,17 @@ constexpr const char* kFull = "self_tuning_cov";
 constexpr std::size_t kThreads = 2;
 // Drives are cut to 1.5-2 km (rural is 0.7 km whole) to keep the suite short.
 const DriveCase kDrives[] = {
-    {"urban_aerial", "urban-aerial+envelope", 1.5, false},
-    {"urban_hd", "urban-hd+envelope", 1.5, true},
-    {"rural_aerial", "rural-aerial+envelope", 0.0, false},
-    {"rural_hd", "rural-hd+envelope", 0.0, true},
-    {"town_rural_aerial", "town-rural-aerial+envelope", 2.0, false},
-    {"town_rural_hd", "town-rural-hd+envelope", 2.0, true},
+    {"urban_aerial", "urban-aerial+envelope", 1.5, false, "", 0.0},
+    {"urban_hd", "urban-hd+envelope", 1.5, true, "", 0.0},
+    {"rural_aerial", "rural-aerial+envelope", 0.0, false, "", 0.0},
+    {"rural_hd", "rural-hd+envelope", 0.0, true, "", 0.0},
+    {"town_rural_aerial", "town-rural-aerial+envelope", 2.0, false, "", 0.0},
+    {"town_rural_hd", "town-rural-hd+envelope", 2.0, true, "", 0.0},
+    // A slow drive over the Karlsruhe Lanelet2 example (issue 10: about 3 markings and 14
+    // points per frame, 12 % empty frames; the route keeps to painted markings, 80-100 %
+    // of its length): the map as drawn (HD-style) and as annotated on aerial imagery.
+    {"karlsruhe_slow_hd", "", 0.35, true, "karlsruhe_lanelet2_mapping_example.osm", 22.0},
+    {"karlsruhe_slow_aerial", "", 0.35, false, "karlsruhe_lanelet2_mapping_example.osm", 22.0},
 };
 
 std::vector<std::uint64_t> seeds() {
@@ -80,6 +85,7 @@ double excursion(const SeedResult& s) { return s.method.longest_lateral_excursio
 double longitudinal(const SeedResult& s) { return s.method.longitudinal_rmse_m / s.odometry.longitudinal_rmse_m; }
 double ellipse(const SeedResult& s) { return s.method.ellipse95_share; }
 double coverage(const SeedResult& s) { return s.method.coverage; }
+double lost(const SeedResult& s) { return s.longest_lost_s; }
 
 const Bound kAte = [](double v) { return v <= 0.10; };           // aerial-style maps
 const Bound kRpe = [](double v) { return v <= 0.06; };           // aerial-style maps
@@ -89,6 +95,7 @@ const Bound kExcursion = [](double v) { return v <= 1.0; };      // no wrong lan
 const Bound kLongitudinal = [](double v) { return v <= 1.0; };   // no worse than odometry
 const Bound kEllipse = [](double v) { return v >= 0.90 && v <= 0.99; };
 const Bound kCoverage = [](double v) { return v == 1.0; };
+const Bound kLost = [](double v) { return v <= 5.0; };          // LOST never longer than 5 s
 
 class MultiSeed : public ::testing::TestWithParam<DriveCase> {
  protected:
@@ -113,6 +120,7 @@ TEST_P(MultiSeed, HdLongitudinalMedian) { LANEGEO_ONLY_ON(hd(), "HD-style target
 TEST_P(MultiSeed, HdLongitudinalEverySeed) { LANEGEO_ONLY_ON(hd(), "HD-style target"); expectEverySeed(r(), "longitudinal RMSE <= odometry's", longitudinal, kLongitudinal); }
 TEST_P(MultiSeed, EllipseShareMedian) { expectMedian(r(), "95 % ellipse share", ellipse, kEllipse); }
 TEST_P(MultiSeed, EllipseShareEverySeed) { expectEverySeed(r(), "95 % ellipse share in [0.90, 0.99]", ellipse, kEllipse); }
+TEST_P(MultiSeed, LostAtMost5sEverySeed) { expectEverySeed(r(), "longest LOST <= 5 s", lost, kLost); }
 TEST_P(MultiSeed, CoverageEverySeed) { expectEverySeed(r(), "coverage 100 %", coverage, kCoverage); }
 
 INSTANTIATE_TEST_SUITE_P(Drives, MultiSeed, ::testing::ValuesIn(kDrives),

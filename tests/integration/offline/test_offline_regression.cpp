@@ -14,7 +14,7 @@
 #include "lanegeo/eval/localizer_step.hpp"
 #include "lanegeo/eval/results_table.hpp"
 #include "lanegeo/io/map_loader.hpp"
-#include "lanegeo/sim/drive_simulator.hpp"
+#include "lanegeo/sim/map_drive.hpp"
 #include "lanegeo/sim/scenarios.hpp"
 
 namespace lanegeo {
@@ -48,11 +48,11 @@ sim::SimulatedDrive simulate(const RegressionCase& c) {
   io::MapLoadOptions load;
   load.projection = {io::Projection::Type::Utm, c.origin};
   const io::MapData map = io::loadMap(dataDir() + "/" + c.map_file, load);
-  sim::DriveConfig drive;
-  drive.route.length_km = c.length_km;
-  drive.dash_patterns.fallback = c.motorway ? sim::kMotorwayDashes : sim::kUrbanDashes;
-  drive.speed.default_speed_limit_mps = (c.motorway ? 120.0 : 50.0) / 3.6;
-  return sim::simulateDrive(map, drive, c.seed);
+  sim::MapDriveSpec drive;
+  drive.length_km = c.length_km;
+  drive.motorway_dashes = c.motorway;
+  drive.speed_limit_kmh = c.motorway ? 120.0 : 50.0;
+  return sim::simulateMapDrive(map, drive, c.seed);
 }
 
 /// Errors of every preset on one drive, evaluated once per process and case (the two

@@ -22,6 +22,7 @@ struct SimulatedDrive {
   DashPatternTable dash_patterns;           // used to cut the Dashed markings into dashes
   std::vector<std::uint64_t> route_lane_ids;  // lanes driven, in order
   double driven_length_m = 0.0;
+  double marked_length_m = 0.0;  // of it along painted markings (route.hpp)
   bool stopped_early = false;  // the lane graph ended before the asked length
   int turnarounds = 0;         // dead ends left by turning onto a nearby lane
   std::vector<std::string> warnings;

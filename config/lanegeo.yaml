@@ -78,6 +78,7 @@ localizer:
     pair_tolerance_m: 0.3                   # m, distance-compatibility tolerance
     min_pair_distance_m: 3.0                # m, detection pairs closer than this are not sampled
     tangent_tolerance_rad: 0.15             # rad, added to θ_max in the tangent test
+    association_max_angle_rad: 0.5          # rad, a detection point matches map points whose tangent is this close to its own (pi/2: any, as in the paper)
     max_hypotheses: 400                     # hypotheses scored per frame (hard bound)
     map_pairs_per_sample: 6                 # map pairs tried per sampled detection pair
     max_candidates_per_point: 256           # map candidates kept per detection point
@@ -134,6 +135,8 @@ localizer:
     continuation_max_gap_m: 15.0            # m, farthest end facing another across a gap on its line
     continuation_lateral_m: 0.3             # m, largest offset of that end from the line
     gap_tolerance_m: 0.5                    # m, |map gap - detected gap| for a facing pair to be used
+    position_sigma_m: 0.10                  # m, how far a matched end may lie from where the map draws it (each axis); in the published covariance the j-th frame in a row matching one end adds j·σ²
+    repeat_memory_s: 3.0                    # s, an end unseen this long starts a new run of frames
 
   # RelocalizationConfig: a confident DC-SAC jump moves the whole window
   relocalization:

@@ -20,7 +20,7 @@ bool insideArea(const Pose2& d, const SearchArea& a) {
 
 /// Truncated score (sum, m²) of `pose` over `subset`; stops once the sum exceeds `bound`.
 double truncatedSum(const std::vector<DalmrPoint>& det, const std::vector<std::uint32_t>& subset,
-                    const LocalMap& local, const Pose2& pose, double tau, double bound) {
+                    const LocalMap& local, const Pose2& pose, double tau, double bound, double min_abs_cos) {
   const Eigen::Matrix2d r = pose.rotation();
   const Eigen::Vector2d t = pose.translation();
   const double tau2 = tau * tau;
@@ -28,7 +28,8 @@ double truncatedSum(const std::vector<DalmrPoint>& det, const std::vector<std::u
   for (const std::uint32_t k : subset) {
     double d2 = tau2;
     const Eigen::Vector2d p = r * det[k].position + t;
-    if (local.nearest(p, det[k].weighted_delta_angle_m, det[k].type, tau, &d2) < 0) d2 = tau2;
+    const Eigen::Vector2d tangent = r * det[k].tangent;
+    if (local.nearest(p, det[k].weighted_delta_angle_m, det[k].type, tau, &d2, &tangent, min_abs_cos) < 0) d2 = tau2;
     sum += std::min(d2, tau2);
     if (sum > bound) break;
   }
@@ -68,7 +69,8 @@ Pose2 refit(const std::vector<DalmrPoint>& det, const LocalMap& local, const Pos
             Pose2 delta, const DcSacConfig& cfg) {
   for (std::size_t it = 0; it < cfg.refit_iterations; ++it) {
     const std::vector<Association> assoc =
-        associateNearest(det, local, predicted.compose(delta), cfg.inlier_threshold_m, nullptr);
+        associateNearest(det, local, predicted.compose(delta), cfg.inlier_threshold_m, nullptr,
+                         associationMinAbsCos(cfg));
     if (assoc.size() < 3) break;
     const Eigen::Matrix2d rp_t = predicted.rotation().transpose();
     const Eigen::Matrix2d r = delta.rotation();
@@ -110,7 +112,7 @@ Pose2 twoPointTransform(const Eigen::Vector2d& d_a, const Eigen::Vector2d& d_b,
 
 std::vector<Association> associateNearest(const std::vector<DalmrPoint>& det,
                                           const LocalMap& local, const Pose2& pose,
-                                          double threshold_m, double* truncated_score) {
+                                          double threshold_m, double* truncated_score, double min_abs_cos) {
   std::vector<Association> out;
   out.reserve(det.size());
   const double tau2 = threshold_m * threshold_m;
@@ -118,7 +120,9 @@ std::vector<Association> associateNearest(const std::vector<DalmrPoint>& det,
   for (std::size_t k = 0; k < det.size(); ++k) {
     const Eigen::Vector2d p = pose.transform(det[k].position);
     double d2 = tau2;
-    const int j = local.nearest(p, det[k].weighted_delta_angle_m, det[k].type, threshold_m, &d2);
+    const Eigen::Vector2d tangent = pose.rotation() * det[k].tangent;
+    const int j = local.nearest(p, det[k].weighted_delta_angle_m, det[k].type, threshold_m, &d2, &tangent,
+                                min_abs_cos);
     if (j < 0 || d2 > tau2) {
       sum += tau2;
       continue;
@@ -140,11 +144,17 @@ std::vector<Association> associateNearest(const std::vector<DalmrPoint>& det,
   return out;
 }
 
+double associationMinAbsCos(const DcSacConfig& config) {
+  constexpr double kHalfPi = 1.57079632679489661923;
+  return config.association_max_angle_rad >= kHalfPi ? 0.0 : std::cos(config.association_max_angle_rad);
+}
+
 DcSacResult runDcSac(const std::vector<DalmrPoint>& det, const LocalMap& local,
                      const Pose2& predicted, const SearchArea& area, const DcSacConfig& cfg,
                      Xoshiro256ss& rng) {
   DcSacResult result;
   const double tau = cfg.inlier_threshold_m;
+  const double min_cos = associationMinAbsCos(cfg);
   if (det.empty() || local.empty()) return result;
   result.hypotheses_tried = 1;  // the identity
   if (!area.isZero() && det.size() >= 2) {
@@ -156,7 +166,7 @@ DcSacResult runDcSac(const std::vector<DalmrPoint>& det, const LocalMap& local,
       std::swap(subset[i], subset[i + uniformIndex(rng, det.size() - i)]);
     subset.resize(n_score);
     double best_sum = truncatedSum(det, subset, local, predicted, tau,
-                                   std::numeric_limits<double>::infinity());
+                                   std::numeric_limits<double>::infinity(), min_cos);
     Pose2 best;  // identity
     std::vector<std::uint32_t> cand_a, cand_b, compatible;
     const double cos_parallel = std::cos(0.5);  // ≈ 29°: pairs below are "parallel"
@@ -205,7 +215,7 @@ DcSacResult runDcSac(const std::vector<DalmrPoint>& det, const LocalMap& local,
                                               inv.transform(la.position), inv.transform(lb.position));
         if (!insideArea(delta, area)) continue;
         ++result.hypotheses_tried;
-        const double sum = truncatedSum(det, subset, local, predicted.compose(delta), tau, best_sum);
+        const double sum = truncatedSum(det, subset, local, predicted.compose(delta), tau, best_sum, min_cos);
         if (sum < best_sum) {
           best_sum = sum;
           best = delta;
@@ -216,12 +226,12 @@ DcSacResult runDcSac(const std::vector<DalmrPoint>& det, const LocalMap& local,
   }
   double score = 1.0;
   result.associations =
-      associateNearest(det, local, predicted.compose(result.correction), tau, &score);
+      associateNearest(det, local, predicted.compose(result.correction), tau, &score, min_cos);
   if (!area.isZero() && result.associations.size() >= 3) {
     const Pose2 refined = refit(det, local, predicted, result.correction, cfg);
     double refined_score = 1.0;
     std::vector<Association> refined_assoc =
-        associateNearest(det, local, predicted.compose(refined), tau, &refined_score);
+        associateNearest(det, local, predicted.compose(refined), tau, &refined_score, min_cos);
     if (insideArea(refined, area) && refined_score <= score) {
       result.correction = refined;
       result.associations = std::move(refined_assoc);

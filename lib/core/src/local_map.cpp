@@ -55,7 +55,8 @@ bool LocalMap::cellOf(const Eigen::Vector2d& p, long* cx, long* cy) const {
 }
 
 int LocalMap::nearest(const Eigen::Vector2d& p, double weighted_delta_m, MarkingType type,
-                      double max_dist_m, double* dist2) const {
+                      double max_dist_m, double* dist2, const Eigen::Vector2d* tangent,
+                      double min_abs_cos) const {
   long cx = 0, cy = 0;
   if (points_.empty()) return -1;
   const bool inside = cellOf(p, &cx, &cy);
@@ -69,6 +70,7 @@ int LocalMap::nearest(const Eigen::Vector2d& p, double weighted_delta_m, Marking
       for (std::uint32_t o = cell_start_[c]; o < cell_start_[c + 1]; ++o) {
         const DalmrPoint& q = points_[order_[o]];
         if (!typesCompatible(q.type, type)) continue;
+        if (tangent != nullptr && std::abs(q.tangent.dot(*tangent)) < min_abs_cos) continue;
         const Eigen::Vector2d v = p - q.position;
         const double along = q.tangent.dot(v);
         const double perp = q.tangent.x() * v.y() - q.tangent.y() * v.x();

@@ -25,6 +25,7 @@ Localizer::Localizer(LocalizerConfig config, std::uint64_t seed)
       rng_(seed),
       graph_(config_.graph),
       history_(config_.history),
+      end_runs_(config_.ends.repeat_memory_s),
       machine_(config_.state),
       frames_since_attempt_(config_.reacquisition.period_frames) {
   validateConfig(config_);
@@ -37,6 +38,7 @@ void Localizer::reset() {
   corrections_.clear();
   graph_.clear();
   history_.clear();
+  end_runs_.clear();
   machine_.reset();
   has_last_ = false;
   doubt_since_stamp_ = 0.0;
@@ -152,6 +154,7 @@ void Localizer::processFrame(const Frame& f, Estimate& e) {
   if (!validate(f, e)) return;  // skipped: nothing of the track changes
   e.frame_used = true;
   Step s;
+  s.stamp = f.stamp;
   // 1 predict: x̄_i = x_{i-1} ⊕ Δx̂_{i-1,i}; the first frame starts from its prior.
   s.predicted = has_last_ ? last_estimate_.compose(last_prior_.between(f.prior)) : f.prior;
   // 2 DA-LMR of the detections (Eq. 6) and pseudo-entropy (Eq. 7)

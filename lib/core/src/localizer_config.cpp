@@ -24,6 +24,7 @@ LocalizerConfig presetConfig(const std::string& name) {
   c.graph.point_to_line = false;
   c.reacquisition.enabled = false;  // ours, not the paper's
   c.history.multi_frame_association = false;
+  c.dcsac.association_max_angle_rad = 1.57079632679489661923;  // any tangent, as in the paper
   if (name == "nn") {
     c.dcsac.search_x_m = c.dcsac.search_y_m = c.dcsac.search_yaw_rad = 0.0;  // Φ = 0
     c.relocalization.enabled = false;
@@ -63,6 +64,8 @@ void validateDcSac(const DcSacConfig& d) {
   require(finiteNonNeg(d.min_pair_distance_m), "dcsac.min_pair_distance_m", "must be >= 0");
   require(finiteNonNeg(d.tangent_tolerance_rad) && d.tangent_tolerance_rad < 1.5,
           "dcsac.tangent_tolerance_rad", "must be in [0, 1.5)");
+  require(std::isfinite(d.association_max_angle_rad) && d.association_max_angle_rad > 0.0,
+          "dcsac.association_max_angle_rad", "must be > 0 (pi/2 or more: any tangent)");
   require(d.max_hypotheses >= 1, "dcsac.max_hypotheses", "must be >= 1");
   require(d.map_pairs_per_sample >= 1, "dcsac.map_pairs_per_sample", "must be >= 1");
   require(d.max_candidates_per_point >= 1, "dcsac.max_candidates_per_point", "must be >= 1");
@@ -119,6 +122,8 @@ void validateEnds(const MarkingEndConfig& e) {
   require(finiteNonNeg(e.continuation_lateral_m), "ends.continuation_lateral_m", "must be >= 0");
   require(finiteNonNeg(e.continuation_max_gap_m), "ends.continuation_max_gap_m", "must be >= 0");
   require(finiteNonNeg(e.gap_tolerance_m), "ends.gap_tolerance_m", "must be >= 0");
+  require(finiteNonNeg(e.position_sigma_m), "ends.position_sigma_m", "must be >= 0");
+  require(finiteNonNeg(e.repeat_memory_s), "ends.repeat_memory_s", "must be >= 0");
 }
 
 void validateStateAndInput(const StateConfig& s, const InputConfig& in) {

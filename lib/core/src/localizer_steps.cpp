@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
+#include <unordered_map>
 #include <utility>
 
 #include "lanegeo/core/localizer.hpp"
@@ -90,7 +92,8 @@ void Localizer::associate(Step& s, Estimate& e) {
   DcSacResult r = runDcSac(search_points, local_map_, s.predicted, a, config_.dcsac, rng_);
   if (!submap.empty()) {  // the frame's own points under the submap's ΔT*
     double score = 1.0;
-    r.associations = associateNearest(det.points, local_map_, s.predicted.compose(r.correction), tau, &score);
+    r.associations = associateNearest(det.points, local_map_, s.predicted.compose(r.correction), tau, &score,
+                                      associationMinAbsCos(config_.dcsac));
     r.inliers = r.associations.size();
   }
   e.correction = r.correction;
@@ -126,22 +129,40 @@ void Localizer::addLandmarks(const DcSacResult& r, Step& s, Estimate& e) {
   };
   const std::size_t n = r.associations.size();
   const std::size_t keep = std::min(n, config_.graph.max_landmarks_per_frame);
+  const auto kept = [&](std::size_t k) -> const Association& { return r.associations[k * n / keep]; };
+  // The map's own noise, shared by the landmarks on one stretch of a map marking: the k
+  // landmarks of a stretch each get k·σ_map², together they weigh 1 / (σ²/k + σ_map²).
+  const double map_sigma = std::getenv("LG_MAPS") ? std::atof(std::getenv("LG_MAPS")) : 0.0;
+  const double stretch_m = std::getenv("LG_STRETCH") ? std::atof(std::getenv("LG_STRETCH")) : 5.0;
+  const double map_var = map_sigma * map_sigma;
+  const auto stretchOf = [&](const Association& as) {
+    const auto per = static_cast<std::uint64_t>(std::max(1.0, stretch_m / map_->config().dalmr.resample_step_m));
+    return (static_cast<std::uint64_t>(map_->points()[as.map_point].polyline) << 32) + as.map_point / per;
+  };
+  std::unordered_map<std::uint64_t, std::size_t> on_stretch;
+  for (std::size_t k = 0; k < keep && map_var > 0.0; ++k) ++on_stretch[stretchOf(kept(k))];
   for (std::size_t k = 0; k < keep; ++k) {  // uniform stride over the associations
-    const Association& as = r.associations[k * n / keep];
+    const Association& as = kept(k);
     GraphLandmark lm;
     lm.detection = s.det.points[as.detection].position;
     lm.landmark = as.landmark;
     lm.normal = as.normal;
     lm.covariance = covarianceOf(lm.detection);
+    if (map_var > 0.0)
+      lm.covariance += static_cast<double>(on_stretch[stretchOf(as)]) * map_var * Eigen::Matrix2d::Identity();
     s.landmarks.push_back(lm);
   }
   // Marking ends matched at the DC-SAC pose: point-to-point (marking_ends.hpp)
   const std::vector<MarkingEnd> ends = detectedEnds(s.det.clean_polylines, s.det.types, config_.ends);
+  const double end_var = config_.ends.position_sigma_m * config_.ends.position_sigma_m;
+  end_runs_.beginFrame(s.stamp);
   for (const EndMatch& m : matchEnds(ends, s.initial, *map_, config_.ends)) {
     GraphLandmark lm;
     lm.detection = m.detection;
     lm.landmark = m.landmark;
+    const auto run = static_cast<double>(end_runs_.observe(m.landmark, s.stamp));
     lm.covariance = covarianceOf(m.detection);
+    lm.reported_extra_variance_m2 = run * end_var;
     lm.point_to_point = true;
     s.landmarks.push_back(lm);
     ++e.counts.end_landmarks;

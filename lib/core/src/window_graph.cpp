@@ -14,13 +14,17 @@ namespace lanegeo::core {
 namespace {
 
 // `point_to_line` is the graph's setting; a marking end is point-to-point regardless.
-ceres::CostFunction* landmarkCost(const GraphLandmark& lm, bool point_to_line) {
+// `reporting`: the published covariance's factors, with GraphLandmark::reported_extra_variance_m2.
+ceres::CostFunction* landmarkCost(const GraphLandmark& lm, bool point_to_line, bool reporting = false) {
+  const Eigen::Matrix2d cov =
+      reporting ? Eigen::Matrix2d(lm.covariance + lm.reported_extra_variance_m2 * Eigen::Matrix2d::Identity())
+                : lm.covariance;
   if (point_to_line && !lm.point_to_point) {
-    const double var = lm.normal.normalized().dot(lm.covariance * lm.normal.normalized());
+    const double var = lm.normal.normalized().dot(cov * lm.normal.normalized());
     return new PointToLineResidual(lm.detection, lm.landmark, lm.normal,
                                    std::sqrt(std::max(var, 1e-8)));
   }
-  return new PointToPointResidual(lm.detection, lm.landmark, lm.covariance);
+  return new PointToPointResidual(lm.detection, lm.landmark, cov);
 }
 
 // A marking end has its own Cauchy loss in every preset (window_graph.hpp); the graph's
@@ -151,14 +155,14 @@ void WindowGraph::marginalizeOldest() {
   frames_.pop_front();
 }
 
-void WindowGraph::addWindowFactors(ceres::Problem& problem) {
+void WindowGraph::addWindowFactors(ceres::Problem& problem, bool reporting) {
   problem.AddResidualBlock(PosePriorResidual::create(prior_mean_, prior_info_), nullptr,
                            frames_[0].x.data());
   for (std::size_t k = 0; k < frames_.size(); ++k) {
     double* xk = frames_[k].x.data();
     problem.AddResidualBlock(absolutePrior(frames_[k].odometry, config_), nullptr, xk);
     for (GraphLandmark& lm : frames_[k].landmarks)
-      problem.AddResidualBlock(landmarkCost(lm, config_.point_to_line), landmarkLoss(lm, config_), xk);
+      problem.AddResidualBlock(landmarkCost(lm, config_.point_to_line, reporting), landmarkLoss(lm, config_), xk);
     if (k + 1 < frames_.size())
       problem.AddResidualBlock(odometryCost(frames_[k].odometry, frames_[k + 1].odometry, config_),
                                nullptr, xk, frames_[k + 1].x.data());
@@ -261,7 +265,7 @@ void WindowGraph::updateCovariance() {
     problem.AddParameterBlock(f.x.data(), 3);
     params.push_back(f.x.data());
   }
-  addWindowFactors(problem);
+  addWindowFactors(problem, true);
   const Eigen::MatrixXd j = denseJacobian(problem, params, nullptr);
   const Eigen::MatrixXd h = j.transpose() * j +
                             1e-12 * Eigen::MatrixXd::Identity(j.cols(), j.cols());

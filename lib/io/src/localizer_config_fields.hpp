@@ -26,6 +26,7 @@ void visitLocalizerFields(core::LocalizerConfig& c, Visitor&& v) {
   v("dcsac.pair_tolerance_m", c.dcsac.pair_tolerance_m);
   v("dcsac.min_pair_distance_m", c.dcsac.min_pair_distance_m);
   v("dcsac.tangent_tolerance_rad", c.dcsac.tangent_tolerance_rad);
+  v("dcsac.association_max_angle_rad", c.dcsac.association_max_angle_rad);
   v("dcsac.max_hypotheses", c.dcsac.max_hypotheses);
   v("dcsac.map_pairs_per_sample", c.dcsac.map_pairs_per_sample);
   v("dcsac.max_candidates_per_point", c.dcsac.max_candidates_per_point);
@@ -74,6 +75,8 @@ void visitLocalizerFields(core::LocalizerConfig& c, Visitor&& v) {
   v("ends.require_known_type", c.ends.require_known_type);
   v("ends.continuation_max_gap_m", c.ends.continuation_max_gap_m);
   v("ends.continuation_lateral_m", c.ends.continuation_lateral_m);
+  v("ends.position_sigma_m", c.ends.position_sigma_m);
+  v("ends.repeat_memory_s", c.ends.repeat_memory_s);
   v("ends.gap_tolerance_m", c.ends.gap_tolerance_m);
 
   v("relocalization.enabled", c.relocalization.enabled);

@@ -206,5 +206,29 @@ TEST(LocalMap, NearestUsesTheMarkingPieceAndType) {
   EXPECT_EQ(within.size(), 4U);  // (0,0), (1,0), (0,1), (1,1)
 }
 
+TEST(LocalMap, NearestWithATangentSkipsACrossingLine) {
+  // A lane line along x (y = 0) and a stop line across it at x = 5, from (5, -3) to (5, 0).
+  // A detection on the lane line at (5.1, 0.05), tangent along x: the stop line's point at
+  // (5, 0) is as near, but across (|cos| = 0): with the tangent test only the lane line's
+  // points are candidates, and the match's tangent is along x.
+  const auto map = LaneMap::build({{1, MarkingType::Solid, {{0, 0}, {10, 0}}},
+                                   {2, MarkingType::Solid, {{5, -3}, {5, 0}}}});
+  LocalMap local;
+  local.build(*map, {5, 0}, 20.0, 1.0);
+  double d2 = 0.0;
+  const Eigen::Vector2d along = Eigen::Vector2d::UnitX();
+  const int k = local.nearest({5.1, 0.05}, 0.0, MarkingType::Unknown, 0.3, &d2, &along, std::cos(0.5));
+  ASSERT_GE(k, 0);
+  EXPECT_NEAR(std::abs(local.point(static_cast<std::size_t>(k)).tangent.x()), 1.0, 1e-9);
+  EXPECT_NEAR(std::sqrt(d2), 0.05, 1e-9);
+  // Only the stop line near the point (far from the lane line): nothing with the test, the
+  // stop line without it.
+  const Eigen::Vector2d p(5.05, -2.0);
+  EXPECT_LT(local.nearest(p, 0.0, MarkingType::Unknown, 0.3, &d2, &along, std::cos(0.5)), 0);
+  const int j = local.nearest(p, 0.0, MarkingType::Unknown, 0.3, &d2);
+  ASSERT_GE(j, 0);
+  EXPECT_NEAR(std::abs(local.point(static_cast<std::size_t>(j)).tangent.y()), 1.0, 1e-9);
+}
+
 }  // namespace
 }  // namespace lanegeo::core

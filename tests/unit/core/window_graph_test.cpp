@@ -31,6 +31,21 @@ std::vector<GraphLandmark> perfectLandmarks(const Pose2& truth, Xoshiro256ss& rn
   return out;
 }
 
+/// Point-to-line landmarks on the line y = 0 (normal (0, 1)), detections (3k, 0), k = 1..10,
+/// foot points 5 m further along (anywhere along the line), σ 0.05 m.
+std::vector<GraphLandmark> landmarksOnTheXAxis() {
+  std::vector<GraphLandmark> lms;
+  for (int k = 1; k <= 10; ++k) {
+    GraphLandmark lm;
+    lm.detection = Eigen::Vector2d(3.0 * k, 0.0);
+    lm.landmark = Eigen::Vector2d(3.0 * k + 5.0, 0.0);  // anywhere along the line
+    lm.normal = Eigen::Vector2d::UnitY();
+    lm.covariance = Eigen::Matrix2d::Identity() * 0.05 * 0.05;
+    lms.push_back(lm);
+  }
+  return lms;
+}
+
 WindowGraphConfig pointConfig(std::size_t n) {
   WindowGraphConfig c;
   c.window_frames = n;
@@ -126,15 +141,7 @@ TEST(WindowGraph, PointToPointLandmarkFixesTheAlongTrackCoordinate) {
     cfg.max_iterations = 20;
     cfg.max_solver_time_s = 1.0;
     WindowGraph g(cfg);
-    std::vector<GraphLandmark> lms;
-    for (int k = 1; k <= 10; ++k) {
-      GraphLandmark lm;
-      lm.detection = Eigen::Vector2d(3.0 * k, 0.0);
-      lm.landmark = Eigen::Vector2d(3.0 * k + 5.0, 0.0);  // anywhere along the line
-      lm.normal = Eigen::Vector2d::UnitY();
-      lm.covariance = Eigen::Matrix2d::Identity() * 0.05 * 0.05;
-      lms.push_back(lm);
-    }
+    std::vector<GraphLandmark> lms = landmarksOnTheXAxis();
     GraphLandmark end;
     end.detection = Eigen::Vector2d(10.0, 0.0);
     end.landmark = Eigen::Vector2d(12.0, 0.0);
@@ -239,6 +246,46 @@ TEST(WindowGraph, CauchyLossOnEndsKeepsOneWrongEndFromMovingThePose) {
   const Pose2 robust = solveWithWrongEnd(3.0);
   EXPECT_NEAR(robust.x, 2.0037, 0.001);
   EXPECT_NEAR(robust.y, 0.0, 1e-6);
+}
+
+}  // namespace
+}  // namespace lanegeo::core
+
+namespace lanegeo::core {
+namespace {
+
+TEST(WindowGraph, ReportedExtraVarianceWidensTheCovarianceNotTheSolution) {
+  // One frame at the origin; point-to-line landmarks on y = 0 (no x information) and one end
+  // at detection (10, 0), map (12, 0): x from the end against the prior (σ 3 m) and the
+  // absolute prior (σ 75 m). Solve weight of the end 1/0.05² = 400. The end reported with
+  // 3·0.05² more variance: information along x 1/(4·0.05²) + 1/9 + 1/5625 = 100.1113, so
+  // σ_x² = 1/100.1113 (against 1/400.1113 without), and x itself unchanged (1.99944).
+  const auto solve = [](double extra) {
+    WindowGraphConfig cfg;
+    cfg.window_frames = 5;
+    cfg.max_iterations = 20;
+    cfg.end_cauchy_scale_sigma = 0.0;  // plain quadratic: the closed form above holds
+    WindowGraph g(cfg);
+    std::vector<GraphLandmark> lms = landmarksOnTheXAxis();
+    GraphLandmark end;
+    end.detection = Eigen::Vector2d(10.0, 0.0);
+    end.landmark = Eigen::Vector2d(12.0, 0.0);
+    end.covariance = Eigen::Matrix2d::Identity() * 0.05 * 0.05;
+    end.point_to_point = true;
+    end.reported_extra_variance_m2 = extra;
+    lms.push_back(end);
+    const Pose2 origin{0.0, 0.0, 0.0};
+    g.addFrame(0.0, origin, origin, lms);
+    EXPECT_TRUE(g.solve().usable);
+    return std::make_pair(g.newestPose(), g.newestCovariance());
+  };
+  const auto [x_plain, cov_plain] = solve(0.0);
+  const auto [x_wide, cov_wide] = solve(3.0 * 0.05 * 0.05);
+  const double x_expected = 800.0 / (400.0 + 1.0 / 9.0 + 1.0 / 5625.0);
+  EXPECT_NEAR(x_plain.x, x_expected, 1e-4);
+  EXPECT_NEAR(x_wide.x, x_expected, 1e-4);  // the solve does not see the extra variance
+  EXPECT_NEAR(cov_plain(0, 0), 1.0 / (400.0 + 1.0 / 9.0 + 1.0 / 5625.0), 1e-6);
+  EXPECT_NEAR(cov_wide(0, 0), 1.0 / (100.0 + 1.0 / 9.0 + 1.0 / 5625.0), 1e-5);
 }
 
 }  // namespace

@@ -37,6 +37,10 @@ struct DcSacConfig {
   double pair_tolerance_m = 0.3;           // distance-compatibility tolerance (m)
   double min_pair_distance_m = 3.0;        // detection pairs closer than this are not used (m)
   double tangent_tolerance_rad = 0.15;     // added to θ_max in the tangent test (rad)
+  // Scoring and association (ours, not the paper's): a detection point only matches a map
+  // point whose tangent lies within this angle of its own at the hypothesis (direction-free,
+  // rad). π/2 (the baselines): any tangent, as in the paper.
+  double association_max_angle_rad = 0.5;
   std::size_t max_hypotheses = 400;        // hard bound on scored hypotheses per frame
   std::size_t map_pairs_per_sample = 6;    // map pairs tried per sampled detection pair
   std::size_t max_candidates_per_point = 256;  // map candidates kept per detection point
@@ -77,10 +81,15 @@ DcSacResult runDcSac(const std::vector<DalmrPoint>& detections, const LocalMap& 
                      Xoshiro256ss& rng);
 
 /// NN radius association of all detection points under world pose `pose` (used by DC-SAC
-/// for its final associations and by Φ = 0).
+/// for its final associations and by Φ = 0). A map point whose tangent makes |cos| below
+/// `min_abs_cos` with the detection's (at `pose`) is not a candidate (0: any tangent).
 std::vector<Association> associateNearest(const std::vector<DalmrPoint>& detections,
                                           const LocalMap& local_map, const Pose2& pose,
-                                          double threshold_m, double* truncated_score);
+                                          double threshold_m, double* truncated_score,
+                                          double min_abs_cos = 0.0);
+
+/// cos(association_max_angle_rad), or 0 (any tangent) from π/2 on.
+double associationMinAbsCos(const DcSacConfig& config);
 
 /// Closed-form 2-point rigid transform mapping (d_a, d_b) onto (l_a, l_b) (same frame).
 Pose2 twoPointTransform(const Eigen::Vector2d& d_a, const Eigen::Vector2d& d_b,

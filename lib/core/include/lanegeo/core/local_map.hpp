@@ -27,9 +27,14 @@ class LocalMap {
   /// (its tangent line, ± half a resampling step along it), not to the point itself:
   /// otherwise a detection between two map points would be up to step / 2 "off" although
   /// it lies exactly on the marking. max_dist_m + step / 2 must not exceed the cell size.
-  /// Points of an incompatible marking type (typesCompatible) are never returned.
+  /// Points of an incompatible marking type (typesCompatible) are never returned, nor,
+  /// when `tangent` (unit, world) is given, points whose tangent is further than the angle
+  /// whose cosine is `min_abs_cos` from it (direction-free: |cos| is compared). Without it a
+  /// detection on a lane line matches a crossing line where the two meet (a stop line's
+  /// end) and its point-to-line residual claims to fix the position along the road.
   int nearest(const Eigen::Vector2d& p, double weighted_delta_m, MarkingType type,
-              double max_dist_m, double* dist2) const;
+              double max_dist_m, double* dist2, const Eigen::Vector2d* tangent = nullptr,
+              double min_abs_cos = 0.0) const;
 
   /// Appends local indices of all points within planar `radius_m` of p.
   void within(const Eigen::Vector2d& p, double radius_m, std::vector<std::uint32_t>& out) const;

@@ -40,6 +40,7 @@
 #include <memory>
 #include <vector>
 
+#include "lanegeo/core/repeated_observations.hpp"
 #include "lanegeo/core/covariance.hpp"
 #include "lanegeo/core/dc_sac.hpp"
 #include "lanegeo/core/detection_history.hpp"
@@ -80,6 +81,7 @@ class Localizer {
     double max_range_m = 0.0;
   };
   struct Step {  // the frame in flight
+    double stamp = 0.0;    // s
     Pose2 predicted;       // x̄ (moved by an accepted re-acquisition)
     Detections det;
     bool informative = false;
@@ -109,6 +111,7 @@ class Localizer {
   CorrectionWindow corrections_;
   WindowGraph graph_;
   DetectionHistory history_;
+  RepeatedObservations end_runs_;  // runs of frames that matched each map end
   TrackingStateMachine machine_;
   bool has_last_ = false;
   double last_stamp_ = 0.0;

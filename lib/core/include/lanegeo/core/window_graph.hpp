@@ -82,6 +82,10 @@ struct GraphLandmark {
   double gnc_weight = 1.0;                               // GNC-TLS weight, [0, 1]
   bool point_to_point = false;  // a marking end: Eq. 1 as written even when point_to_line,
                                 // with the end's Cauchy loss
+  // Added as σ² I to the covariance in the published covariance only, not in the solve:
+  // what the landmark's error shares with other frames' (a map end seen again), which the
+  // solve's weights leave out because weighing it in measured worse (localizer_steps.cpp).
+  double reported_extra_variance_m2 = 0.0;
 };
 
 struct GraphSolveSummary {
@@ -124,7 +128,7 @@ class WindowGraph {
   void marginalizeOldest();
   double solveOnce(int* iterations, bool* usable);
   void solveGnc(GraphSolveSummary& summary);
-  void addWindowFactors(ceres::Problem& problem);
+  void addWindowFactors(ceres::Problem& problem, bool reporting = false);
   void updateCovariance();
 
   WindowGraphConfig config_;

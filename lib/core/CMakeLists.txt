@@ -9,6 +9,7 @@ add_library(lanegeo_core
   src/marking_ends.cpp
   src/localizer.cpp
   src/localizer_steps.cpp
+  src/localizer_warm_start.cpp
   src/tracking_state.cpp
   src/detection_history.cpp
   src/distance_field.cpp

@@ -47,6 +47,7 @@ class CorrectionWindow {
   void push(const Pose2& correction, std::size_t window_frames);
   void clear() { corrections_.clear(); }
   std::size_t size() const { return corrections_.size(); }
+  const std::deque<Pose2>& corrections() const { return corrections_; }  // oldest first
   /// Eq. 9 with floor and fill value as described above (sensor frame, x y θ order).
   Eigen::Matrix3d covariance(const CovarianceConfig& config) const;
 

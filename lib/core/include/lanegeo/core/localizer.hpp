@@ -50,6 +50,7 @@
 #include "lanegeo/core/localizer_config.hpp"
 #include "lanegeo/core/marking.hpp"
 #include "lanegeo/core/random.hpp"
+#include "lanegeo/core/track_snapshot.hpp"
 #include "lanegeo/core/tracking_state.hpp"
 #include "lanegeo/core/window_graph.hpp"
 
@@ -68,6 +69,14 @@ class Localizer {
   Estimate process(const Frame& frame) noexcept;
   /// Forgets the track (window, Ψ window, history, state) and re-seeds the random engine.
   void reset();
+  /// The track as another Localizer can continue it (warmStart); `valid` once a frame was
+  /// used. Defined in localizer_warm_start.cpp.
+  TrackSnapshot snapshot() const;
+  /// Resets, then continues the track of `snapshot` (another Localizer's, same map and
+  /// config): the next frame is predicted from its pose by the odometry since its stamp
+  /// and the state is its state. Returns false (the Localizer stays reset) when the
+  /// snapshot is not usable (trackSnapshotProblem).
+  bool warmStart(const TrackSnapshot& snapshot);
 
   const LocalizerConfig& config() const { return config_; }
   TrackingState state() const { return machine_.state(); }

@@ -1,0 +1,70 @@
+// Localizer::snapshot and Localizer::warmStart: a track handed from one Localizer to
+// another (the fleet's shards), see track_snapshot.hpp.
+#include <cmath>
+
+#include "lanegeo/core/localizer.hpp"
+
+namespace lanegeo::core {
+
+std::string trackSnapshotProblem(const TrackSnapshot& s) {
+  if (!s.valid) return "snapshot holds no track (no frame was used)";
+  if (!std::isfinite(s.stamp)) return "stamp is not finite";
+  if (!s.pose.isFinite()) return "pose is not finite";
+  if (!s.odometry.isFinite()) return "odometry pose is not finite";
+  if (!s.covariance.allFinite()) return "covariance is not finite";
+  for (int k = 0; k < 3; ++k)
+    if (!(s.covariance(k, k) > 0.0)) return "covariance diagonal is not positive";
+  const auto state = static_cast<std::uint8_t>(s.state);
+  if (state > static_cast<std::uint8_t>(TrackingState::Lost)) return "tracking state is out of range";
+  for (const Pose2& c : s.corrections)
+    if (!c.isFinite()) return "a correction of the Psi window is not finite";
+  return "";
+}
+
+TrackSnapshot Localizer::snapshot() const {
+  TrackSnapshot s;
+  s.valid = has_last_;
+  s.stamp = last_stamp_;
+  s.pose = last_estimate_;
+  s.odometry = last_prior_;
+  s.covariance = graph_.size() > 0 ? graph_.newestCovariance() : Eigen::Matrix3d::Identity();
+  s.state = machine_.state();
+  s.corrections.assign(corrections_.corrections().begin(), corrections_.corrections().end());
+  return s;
+}
+
+bool Localizer::warmStart(const TrackSnapshot& s) {
+  reset();
+  if (!trackSnapshotProblem(s).empty()) return false;
+  // 1 the window: one frame at the snapshot's stamp and odometry pose, without landmarks
+  //   (they were associated by the other Localizer). The window's gauge prior sits at the
+  //   first frame's odometry pose; the world correction pose ⊕ odometry⁻¹ moves that frame
+  //   and the gauge prior onto the snapshot's pose, so the next frames are anchored at the
+  //   track, not at the biased odometry (which is what a cold start would do). The prior
+  //   keeps the cold start's information (graph.initial_sigma_*): the window has no
+  //   landmark information of its own yet either.
+  graph_.addFrame(s.stamp, s.odometry, s.odometry, {});
+  graph_.applyCorrection(s.pose.compose(s.odometry.inverse()));
+  graph_.solve();
+  // 2 the Ψ window (Eq. 9): the landmarks of the next frames get the track's spread at once
+  for (const Pose2& c : s.corrections) corrections_.push(c, config_.covariance.window_frames);
+  // 3 the state: TRACKING as by an accepted re-acquisition (the other Localizer verified the
+  //   track); DEGRADED and LOST by the bad frames that lead there from TRACKING (bounded by
+  //   the state config); INITIALIZING stays (re-acquisition will confirm the pose).
+  if (s.state != TrackingState::Initializing) {
+    machine_.update(FrameQuality::Good, true, config_.reacquisition.enabled);
+    const std::size_t bad = s.state == TrackingState::Lost       ? config_.state.lost_after_frames
+                            : s.state == TrackingState::Degraded ? config_.state.degrade_after_frames
+                                                                 : 0;
+    for (std::size_t k = 0; k < bad; ++k) machine_.update(FrameQuality::Bad, false, config_.reacquisition.enabled);
+    if (bad > 0) doubt_since_stamp_ = s.stamp;
+  }
+  // 4 the last frame, as if this Localizer had used it
+  has_last_ = true;
+  last_stamp_ = s.stamp;
+  last_prior_ = s.odometry;
+  last_estimate_ = graph_.newestPose();
+  return true;
+}
+
+}  // namespace lanegeo::core

@@ -30,6 +30,7 @@ add_library(lanegeo_service STATIC
   src/localization_service.cpp
   src/fleet_node.cpp
   src/fleet_service.cpp
+  src/rendezvous.cpp
 )
 target_include_directories(lanegeo_service PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # lanegeo_io for the map loaders and the config reader; never lanegeo_eval (prior

@@ -1,6 +1,7 @@
 # ROS 2-compatible message and service types (field layouts as ROS 2 Humble), generated at
 # build time by fastddsgen into the library lanegeo_msgs_idl. The same lanegeo_msgs types as a
-# ROS 2 package: ros2/lanegeo_msgs/ (not built here; for ROS 2 users).
+# ROS 2 package: ros2/lanegeo_msgs/ (not built here; for ROS 2 users). lanegeo_fleet: the
+# fleet shards' own keyed types (lanegeo/fleet/*), not ROS 2 messages.
 set(LANEGEO_IDL_FILES
   builtin_interfaces/msg/Time.idl
   std_msgs/msg/Header.idl
@@ -20,6 +21,8 @@ set(LANEGEO_IDL_FILES
   lanegeo_msgs/msg/LaneMarkingArray.idl
   lanegeo_msgs/msg/LocalizationStatus.idl
   lanegeo_msgs/srv/LoadMap.idl
+  lanegeo_fleet/msg/ShardAnnouncement.idl
+  lanegeo_fleet/msg/VehicleState.idl
 )
 lanegeo_idl_library(lanegeo_msgs_idl
   IDL_ROOT ${CMAKE_CURRENT_SOURCE_DIR}

@@ -23,6 +23,13 @@ service:
     max_vehicles: 1000           # vehicles served at once; further discovered ones are refused (counted)
     idle_timeout_s: 30.0         # s, a vehicle without odometry or detections this long is retired
                                  # (its readers and writers deleted)
+    shard_id: ""                 # this shard's id among the fleet's shards ("" = <host>-<pid>); each
+                                 # vehicle is served by one live shard (rendezvous hashing of its name)
+    shard_lease_s: 1.0           # s, liveliness lease of the shard's announcement on lanegeo/fleet/shards:
+                                 # a shard silent this long is dead, its vehicles go to the others
+    snapshot_period_s: 1.0       # s, each served vehicle's track on lanegeo/fleet/state (TRANSIENT_LOCAL)
+    warm_start_max_age_s: 10.0   # s, a vehicle taken over warm-starts from a snapshot at most this old
+                                 # (detection stamps); older or none: cold start (INITIALIZING)
   odometry:
     buffer_size: 2000            # odometry samples kept (200 s at 10 Hz)
     max_gap_s: 1.0               # s, never interpolate the prior across a longer gap

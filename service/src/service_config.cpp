@@ -1,5 +1,7 @@
 #include "lanegeo/service/service_config.hpp"
 
+#include <cctype>
+
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
@@ -121,6 +123,16 @@ void readService(Section s, ServiceConfig& c) {
   });
   f.get<std::size_t>("max_vehicles", c.fleet.max_vehicles, atLeastOne);
   f.get<double>("idle_timeout_s", c.fleet.idle_timeout_s, positive);
+  f.get<std::string>("shard_id", c.fleet.shard_id, [](const std::string& id) {
+    if (id.size() > 63) return std::string("at most 63 characters");
+    for (const char ch : id)
+      if (std::isalnum(static_cast<unsigned char>(ch)) == 0 && ch != '-' && ch != '_' && ch != '.')
+        return std::string("letters, digits, '-', '_' and '.' only");
+    return std::string();
+  });
+  f.get<double>("shard_lease_s", c.fleet.shard_lease_s, positive);
+  f.get<double>("snapshot_period_s", c.fleet.snapshot_period_s, positive);
+  f.get<double>("warm_start_max_age_s", c.fleet.warm_start_max_age_s, nonNegative);
   f.finish();
   Section o = s.sub("odometry");
   o.get<std::size_t>("buffer_size", c.odometry.buffer_size, atLeastOne);

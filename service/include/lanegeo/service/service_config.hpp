@@ -39,6 +39,12 @@ struct FleetConfig {
   std::string pattern;                 // ECMAScript regex a namespace (without "/") must match; "" = any
   std::size_t max_vehicles = 1000;     // vehicles served at once; further ones are ignored (counted)
   double idle_timeout_s = 30.0;        // a vehicle silent this long is retired, its DDS entities deleted (s)
+  // Shards (several fleet processes split the vehicles; rendezvous.hpp, fleet_shards.hpp).
+  std::string shard_id;                // this shard's id on lanegeo/fleet/shards ("" = <host>-<pid>)
+  double shard_lease_s = 1.0;          // liveliness lease of a shard's announcement: silent this long = dead (s)
+  double snapshot_period_s = 1.0;      // each served vehicle's state on lanegeo/fleet/state this often (s)
+  double warm_start_max_age_s = 10.0;  // a gained vehicle warm-starts from a snapshot at most this old,
+                                       // in detection stamps at its first frame; else cold (s)
 };
 
 struct ServiceConfig {

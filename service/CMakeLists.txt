@@ -32,6 +32,9 @@ add_library(lanegeo_service STATIC
   src/fleet_node.cpp
   src/fleet_service.cpp
   src/rendezvous.cpp
+  src/shard_membership.cpp
+  src/fleet_shards.cpp
+  src/shard_channel.cpp
 )
 target_include_directories(lanegeo_service PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # lanegeo_io for the map loaders and the config reader; never lanegeo_eval (prior

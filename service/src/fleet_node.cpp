@@ -15,6 +15,7 @@
 #include "lanegeo_msgs/srv/LoadMapPubSubTypes.h"
 #include "nav_msgs/msg/OdometryPubSubTypes.h"
 #include "report_msgs.hpp"
+#include "shard_channel.hpp"
 
 namespace lanegeo::service {
 
@@ -106,6 +107,7 @@ class FleetNode : public FleetEdge {
     options.name = "lanegeo_fleet" + ns;
     participant_ = std::make_unique<dds::Participant>(options, &discovery_, fdds::StatusMask::none());
     auto& p = *participant_;
+    shards_ = std::make_unique<ShardChannel>(p, mutex_, config, cb);
     std::lock_guard<std::mutex> lock(mutex_);
     diagnostics_writer_ = &p.createWriter(
         p.topic<diagnostic_msgs::msg::DiagnosticArrayPubSubType>(dds::topicName(ns, dds::names::kDiagnostics)),
@@ -135,6 +137,7 @@ class FleetNode : public FleetEdge {
     }
     diagnostics_writer_->write(&msg);
   }
+  void publishSnapshot(const VehicleSnapshot& snapshot) override { shards_->publish(snapshot); }
   bool sendReply(const RequestId& request, const MapReply& reply, std::chrono::milliseconds wait) override {
     return writeReply(*reply_writer_, reply_listener_, request, reply, wait);
   }
@@ -146,6 +149,7 @@ class FleetNode : public FleetEdge {
   std::mutex mutex_;  // entity creation and deletion
   ReplyMatchListener reply_listener_;
   std::unique_ptr<fdds::DataReaderListener> request_listener_;
+  std::unique_ptr<ShardChannel> shards_;  // before participant_: its listeners outlive the readers
   std::unique_ptr<dds::Participant> participant_;
   fdds::DataWriter* diagnostics_writer_ = nullptr;
   fdds::DataWriter* reply_writer_ = nullptr;

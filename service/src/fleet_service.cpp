@@ -14,6 +14,15 @@ constexpr std::chrono::milliseconds kPollPeriod{100};  // housekeeping and stop-
 
 std::string withoutSlash(const std::string& ns) { return ns.empty() || ns[0] != '/' ? ns : ns.substr(1); }
 
+// Vehicles known (served here or by another shard) per vehicle this shard may serve: a
+// fleet of up to 8 shards at max_vehicles each.
+constexpr std::size_t kKnownPerServed = 8;
+
+ServiceConfig withShardId(ServiceConfig c) {
+  if (c.fleet.shard_id.empty()) c.fleet.shard_id = defaultShardId();
+  return c;
+}
+
 }  // namespace
 
 bool admitsVehicle(const FleetConfig& fleet, const std::string& ns) {
@@ -26,13 +35,17 @@ bool admitsVehicle(const FleetConfig& fleet, const std::string& ns) {
 }
 
 FleetService::FleetService(ServiceConfig config, const FleetEdgeFactory& make_edge)
-    : config_(std::move(config)),
+    : config_(withShardId(std::move(config))),
       scheduler_(config_.workers, config_.detections.queue_size,
-                 [this](const std::string& ns, QueuedFrame&& f) { process(ns, std::move(f)); }) {
+                 [this](const std::string& ns, QueuedFrame&& f) { process(ns, std::move(f)); }),
+      shards_(config_.fleet.shard_id) {
   maps_.set(loadStartupMap(config_));
   FleetCallbacks cb;
   cb.on_vehicle_seen = [this](const std::string& ns) { onVehicleSeen(ns); };
   cb.on_map_request = [this](const MapRequest& r, const RequestId& id) { requests_.push(r, id); };
+  cb.on_shard_alive = [this](const std::string& shard) { shards_.alive(shard); };
+  cb.on_shard_gone = [this](const std::string& shard) { shards_.gone(shard); };
+  cb.on_snapshot = [this](VehicleSnapshot&& snapshot) { onSnapshot(std::move(snapshot)); };
   edge_ = make_edge ? make_edge(config_, std::move(cb)) : makeDdsFleetEdge(config_, std::move(cb));
 }
 
@@ -92,6 +105,7 @@ void FleetService::process(const std::string& ns, QueuedFrame&& frame) {
     if (it == vehicles_.end()) return;
     v = it->second.get();  // stays until scheduler_.remove(ns) has returned
   }
+  if (v->first_frame.exchange(false)) warmStart(ns, *v, frame.frame.stamp);
   v->session->process(std::move(frame), maps_.current(), running_);
 }
 
@@ -102,35 +116,60 @@ void FleetService::admitPending() {
     seen.swap(seen_);
   }
   for (const auto& ns : seen) {
-    {
-      std::shared_lock<std::shared_mutex> lock(vehicles_mutex_);
-      if (vehicles_.count(ns) > 0) continue;
-      if (vehicles_.size() >= config_.fleet.max_vehicles || !admitsVehicle(config_.fleet, ns)) {
-        counters_.vehicles_refused++;
-        continue;
-      }
+    if (known_.count(ns) > 0) continue;
+    if (!admitsVehicle(config_.fleet, ns) || known_.size() >= kKnownPerServed * config_.fleet.max_vehicles) {
+      counters_.vehicles_refused++;
+      continue;
     }
-    auto v = std::make_unique<Vehicle>();
-    v->session = std::make_unique<VehicleSession>(config_, *v);
-    Vehicle* raw = v.get();
-    {
-      std::unique_lock<std::shared_mutex> lock(vehicles_mutex_);
-      vehicles_.emplace(ns, std::move(v));
-    }
-    VehicleCallbacks cb;
-    cb.on_odometry = [raw](const core::StampedPose& p) { raw->session->onOdometry(p); };
-    cb.on_detections = [this, raw, ns](core::DetectionFrame&& f) {
-      if (scheduler_.push(ns, raw->session->receive(std::move(f)))) {
-        raw->session->stats().drop(DropReason::QueueOverflow);
-      }
-    };
-    auto edge = edge_->addVehicle(ns, std::move(cb));
-    {
-      std::lock_guard<std::mutex> lock(raw->edge_mutex);
-      raw->edge = std::move(edge);
-    }
-    counters_.vehicles_admitted++;
+    known_.insert(ns);
   }
+}
+
+void FleetService::admit(const std::string& ns) {
+  {
+    std::shared_lock<std::shared_mutex> lock(vehicles_mutex_);
+    if (vehicles_.count(ns) > 0) return;
+    if (vehicles_.size() >= config_.fleet.max_vehicles) {
+      known_.erase(ns);  // refused as before shards: ignored until discovered again
+      counters_.vehicles_refused++;
+      return;
+    }
+  }
+  auto v = std::make_unique<Vehicle>();
+  v->session = std::make_unique<VehicleSession>(config_, *v);
+  Vehicle* raw = v.get();
+  {
+    std::unique_lock<std::shared_mutex> lock(vehicles_mutex_);
+    vehicles_.emplace(ns, std::move(v));
+  }
+  VehicleCallbacks cb;
+  cb.on_odometry = [raw](const core::StampedPose& p) { raw->session->onOdometry(p); };
+  cb.on_detections = [this, raw, ns](core::DetectionFrame&& f) {
+    if (scheduler_.push(ns, raw->session->receive(std::move(f)))) {
+      raw->session->stats().drop(DropReason::QueueOverflow);
+    }
+  };
+  auto edge = edge_->addVehicle(ns, std::move(cb));
+  {
+    std::lock_guard<std::mutex> lock(raw->edge_mutex);
+    raw->edge = std::move(edge);
+  }
+  counters_.vehicles_admitted++;
+}
+
+std::unique_ptr<FleetService::Vehicle> FleetService::removeVehicle(const std::string& ns) {
+  std::unique_ptr<Vehicle> v;
+  {
+    std::unique_lock<std::shared_mutex> lock(vehicles_mutex_);
+    const auto it = vehicles_.find(ns);
+    if (it == vehicles_.end()) return v;
+    v = std::move(it->second);
+    vehicles_.erase(it);
+  }
+  scheduler_.remove(ns);  // waits for a frame of it still running (process() skips it now)
+  v->takeEdge().reset();  // its readers and writers are deleted: no more callbacks
+  scheduler_.remove(ns);  // a frame that came in meanwhile
+  return v;
 }
 
 void FleetService::retireIdle() {
@@ -144,17 +183,8 @@ void FleetService::retireIdle() {
     }
   }
   for (const auto& ns : idle) {
-    std::unique_ptr<Vehicle> v;
-    {
-      std::unique_lock<std::shared_mutex> lock(vehicles_mutex_);
-      const auto it = vehicles_.find(ns);
-      if (it == vehicles_.end()) continue;
-      v = std::move(it->second);
-      vehicles_.erase(it);
-    }
-    scheduler_.remove(ns);  // waits for a frame of it still running (process() skips it now)
-    v->takeEdge().reset();  // its readers and writers are deleted: no more callbacks
-    scheduler_.remove(ns);  // a frame that came in meanwhile
+    if (!removeVehicle(ns)) continue;
+    known_.erase(ns);  // known again when discovered again
     counters_.vehicles_retired++;
   }
 }
@@ -200,6 +230,7 @@ void FleetService::publishDiagnostics() {
                   {"map_path", map ? map->path : ""},
                   {"map_requests", std::to_string(fleet_stats_.map_requests.load())},
                   {"map_requests_failed", std::to_string(fleet_stats_.map_requests_failed.load())}};
+  addShardValues(fleet);
   reports.push_back(std::move(fleet));
   edge_->publishDiagnostics(reports);
 }
@@ -207,11 +238,19 @@ void FleetService::publishDiagnostics() {
 void FleetService::housekeepingLoop() {
   const auto period = std::chrono::duration_cast<Clock::duration>(
       std::chrono::duration<double>(config_.diagnostics_period_s));
+  const auto snapshot_period = std::chrono::duration_cast<Clock::duration>(
+      std::chrono::duration<double>(config_.fleet.snapshot_period_s));
   auto next_diagnostics = Clock::now() + period;
+  auto next_snapshots = Clock::now() + snapshot_period;
   while (running_) {
     std::this_thread::sleep_for(kPollPeriod);
     admitPending();
     retireIdle();
+    rebalance();
+    if (Clock::now() >= next_snapshots) {
+      next_snapshots += snapshot_period;
+      publishSnapshots();
+    }
     if (Clock::now() >= next_diagnostics) {
       next_diagnostics += period;
       publishDiagnostics();

@@ -59,6 +59,17 @@ QueuedFrame VehicleSession::receive(core::DetectionFrame&& frame) {
   return {std::move(frame), Clock::now()};
 }
 
+bool VehicleSession::warmStart(const core::TrackSnapshot& snapshot, double first_stamp, double max_age_s) {
+  const double age = first_stamp - snapshot.stamp;
+  if (!(age > 0.0 && age <= max_age_s)) return false;  // also: a NaN stamp
+  return localizer_.warmStart(snapshot);
+}
+
+core::TrackSnapshot VehicleSession::lastSnapshot() const {
+  std::lock_guard<std::mutex> lock(reason_mutex_);
+  return last_snapshot_;
+}
+
 std::string VehicleSession::lastReason() const {
   std::lock_guard<std::mutex> lock(reason_mutex_);
   return last_reason_;
@@ -103,9 +114,11 @@ void VehicleSession::process(QueuedFrame&& queued, const std::shared_ptr<const L
   if (e.pose_valid) output_.publishPose(e);
   output_.publishStatus(statusFromEstimate(e, stats_.droppedTotal()));
   last_state_ = static_cast<std::uint8_t>(e.state);
+  core::TrackSnapshot snapshot = localizer_.snapshot();
   {
     std::lock_guard<std::mutex> lock(reason_mutex_);
     last_reason_ = e.reason;
+    last_snapshot_ = std::move(snapshot);
   }
   last_status_wall_s_ = wallSeconds();
   stats_.recordLatency(std::chrono::duration<double, std::milli>(Clock::now() - queued.received).count());

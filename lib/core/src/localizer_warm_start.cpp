@@ -48,16 +48,19 @@ bool Localizer::warmStart(const TrackSnapshot& s) {
   graph_.solve();
   // 2 the Ψ window (Eq. 9): the landmarks of the next frames get the track's spread at once
   for (const Pose2& c : s.corrections) corrections_.push(c, config_.covariance.window_frames);
-  // 3 the state: TRACKING as by an accepted re-acquisition (the other Localizer verified the
-  //   track); DEGRADED and LOST by the bad frames that lead there from TRACKING (bounded by
-  //   the state config); INITIALIZING stays (re-acquisition will confirm the pose).
+  // 3 the state. The track went blind for the handover (a lease and up to a snapshot
+  //   period of dead reckoning: ~1 m on the simulated odometry over 2 s, more than a
+  //   TRACKING search area absorbs), so a TRACKING track resumes DEGRADED: the full search
+  //   area and re-acquisition, TRACKING again after recover_after_frames good frames or an
+  //   accepted re-acquisition. DEGRADED and LOST resume as they were; INITIALIZING stays
+  //   (re-acquisition confirms the pose). The bad frames that lead there are applied to
+  //   the state machine (bounded by the state config).
   if (s.state != TrackingState::Initializing) {
     machine_.update(FrameQuality::Good, true, config_.reacquisition.enabled);
-    const std::size_t bad = s.state == TrackingState::Lost       ? config_.state.lost_after_frames
-                            : s.state == TrackingState::Degraded ? config_.state.degrade_after_frames
-                                                                 : 0;
+    const std::size_t bad = s.state == TrackingState::Lost ? config_.state.lost_after_frames
+                                                           : config_.state.degrade_after_frames;
     for (std::size_t k = 0; k < bad; ++k) machine_.update(FrameQuality::Bad, false, config_.reacquisition.enabled);
-    if (bad > 0) doubt_since_stamp_ = s.stamp;
+    doubt_since_stamp_ = s.stamp;
   }
   // 4 the last frame, as if this Localizer had used it
   has_last_ = true;

@@ -1,6 +1,6 @@
 // Localizer::snapshot / warmStart (track_snapshot.hpp): a track handed to a fresh Localizer
-// after a gap goes on TRACKING at the track's error, where a cold start is at the
-// odometry's bias along the road; unusable snapshots are refused.
+// after a gap goes on at the track's error (DEGRADED, then TRACKING), where a cold start is
+// at the odometry's bias along the road; unusable snapshots are refused.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -75,22 +75,25 @@ TEST(WarmStart, HandedTrackGoesOnAfterAGapWhereAColdStartIsAtTheBias) {
   warm.setMap(lane_map);
   cold.setMap(lane_map);
   ASSERT_TRUE(warm.warmStart(snap));
-  EXPECT_EQ(warm.state(), TrackingState::Tracking);
+  EXPECT_EQ(warm.state(), TrackingState::Degraded);  // blind for the gap: full search area
   const Frame f = frameAt(map, 170, rng);
   const Estimate w = warm.process(f);
   const Estimate c = cold.process(f);
   std::cout << "before the gap: along " << along << " m, across " << across << " m; first frame after:"
             << " warm " << alongError(w, 170) << " / " << acrossError(w, 170) << " m, cold "
             << alongError(c, 170) << " / " << acrossError(c, 170) << " m (" << toString(c.state) << ")\n";
-  EXPECT_EQ(w.state, TrackingState::Tracking) << w.reason;
+  EXPECT_NE(w.state, TrackingState::Initializing) << w.reason;
   EXPECT_TRUE(w.pose_valid);
   EXPECT_LE(alongError(w, 170), along + 0.1);
   EXPECT_LE(acrossError(w, 170), across + 0.05);
   EXPECT_GT(alongError(c, 170), 2.0);  // the odometry's bias: what the warm start avoids
-  // ... and it stays on the track over the next second.
+  // ... and it stays on the track over the next second, TRACKING again after
+  // recover_after_frames good frames.
   for (int k = 171; k < 180; ++k) {
     const Estimate e = warm.process(frameAt(map, k, rng));
-    EXPECT_EQ(e.state, TrackingState::Tracking) << "frame " << k << ": " << e.reason;
+    if (k >= 173) {
+      EXPECT_EQ(e.state, TrackingState::Tracking) << "frame " << k << ": " << e.reason;
+    }
     EXPECT_LE(alongError(e, k), along + 0.1) << "frame " << k;
     EXPECT_LE(acrossError(e, k), across + 0.05) << "frame " << k;
   }
@@ -134,8 +137,9 @@ TEST(WarmStart, NonFiniteOrOutOfRangeSnapshotsAreRefused) {
   EXPECT_FALSE(loc.snapshot().valid);
 }
 
-TEST(WarmStart, DegradedAndLostStatesAreRestored) {
-  for (TrackingState state : {TrackingState::Degraded, TrackingState::Lost, TrackingState::Initializing}) {
+TEST(WarmStart, TrackingResumesDegradedOtherStatesAsTheyWere) {
+  for (TrackingState state : {TrackingState::Tracking, TrackingState::Degraded, TrackingState::Lost,
+                              TrackingState::Initializing}) {
     TrackSnapshot s;
     s.valid = true;
     s.stamp = 3.0;
@@ -144,7 +148,7 @@ TEST(WarmStart, DegradedAndLostStatesAreRestored) {
     s.state = state;
     Localizer loc;
     ASSERT_TRUE(loc.warmStart(s));
-    EXPECT_EQ(loc.state(), state) << toString(state);
+    EXPECT_EQ(loc.state(), state == TrackingState::Tracking ? TrackingState::Degraded : state) << toString(state);
     const TrackSnapshot back = loc.snapshot();
     EXPECT_TRUE(back.valid);
     EXPECT_DOUBLE_EQ(back.stamp, 3.0);

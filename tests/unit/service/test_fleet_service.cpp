@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <map>
 
-#include "fake_edge.hpp"
+#include "fake_fleet_edge.hpp"
 #include "lanegeo/io/map_writer.hpp"
 #include "lanegeo/service/fleet_node.hpp"
 #include "lanegeo/service/fleet_service.hpp"
@@ -19,57 +19,10 @@ namespace {
 
 namespace fs = std::filesystem;
 using namespace lanegeo;
+using test::eventually;
+using test::FakeFleetEdge;
 
 constexpr std::size_t kFrames = 25;
-
-/// One vehicle's entities: a FakeEdge for what it publishes; counts its deletion.
-struct FakeVehicle : service::SessionOutput {
-  FakeVehicle(test::FakeEdge& out, std::atomic<int>& deleted) : out_(out), deleted_(deleted) {}
-  ~FakeVehicle() override { deleted_++; }
-  void publishPose(const core::Estimate& e) override { out_.publishPose(e); }
-  void publishStatus(const service::StatusReport& s) override { out_.publishStatus(s); }
-  test::FakeEdge& out_;
-  std::atomic<int>& deleted_;
-};
-
-class FakeFleetEdge : public service::FleetEdge {
- public:
-  explicit FakeFleetEdge(service::FleetCallbacks fleet_cb) : callbacks(std::move(fleet_cb)) {}
-  std::unique_ptr<service::SessionOutput> addVehicle(const std::string& ns, service::VehicleCallbacks cb) override {
-    std::lock_guard<std::mutex> lock(mutex);
-    auto& v = vehicles[ns];
-    if (!v) v = std::make_unique<test::FakeEdge>(service::EdgeCallbacks{cb.on_odometry, cb.on_detections, {}});
-    v->callbacks.on_odometry = cb.on_odometry;
-    v->callbacks.on_detections = cb.on_detections;
-    return std::make_unique<FakeVehicle>(*v, deleted);
-  }
-  void publishDiagnostics(const std::vector<service::DiagnosticsReport>&) override {}
-  bool sendReply(const service::RequestId&, const service::MapReply&, std::chrono::milliseconds) override {
-    return true;
-  }
-  std::string describe() const override { return "fake fleet edge"; }
-  test::FakeEdge* vehicle(const std::string& ns) {
-    std::lock_guard<std::mutex> lock(mutex);
-    const auto it = vehicles.find(ns);
-    return it == vehicles.end() ? nullptr : it->second.get();
-  }
-
-  service::FleetCallbacks callbacks;
-  std::mutex mutex;
-  std::map<std::string, std::unique_ptr<test::FakeEdge>> vehicles;
-  std::atomic<int> deleted{0};
-};
-
-/// Polls `done` every 10 ms for at most `timeout`.
-template <class Done>
-bool eventually(Done done, std::chrono::milliseconds timeout = std::chrono::seconds(20)) {
-  const auto end = std::chrono::steady_clock::now() + timeout;
-  while (!done()) {
-    if (std::chrono::steady_clock::now() > end) return false;
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  return true;
-}
 
 TEST(FleetAdmission, AllowListOrPattern) {
   service::FleetConfig f;

@@ -1,6 +1,8 @@
 // The fleet service's edge, in core and service types only: vehicles announced by
 // discovery, per-vehicle inputs and outputs under the vehicle's namespace, the fleet's own
-// load_map and /diagnostics. FleetNode is the DDS implementation; tests use a fake.
+// load_map and /diagnostics, and the shards' channel (this shard's announcement, the other
+// shards' liveliness, the vehicles' track snapshots). FleetNode is the DDS implementation;
+// tests use a fake.
 #pragma once
 
 #include <functional>
@@ -8,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "lanegeo/core/track_snapshot.hpp"
 #include "lanegeo/service/service_edge.hpp"
 
 namespace lanegeo::service {
@@ -18,11 +21,24 @@ struct VehicleCallbacks {
   std::function<void(core::DetectionFrame&&)> on_detections;
 };
 
+/// One vehicle's track as the shard serving it publishes it (lanegeo/fleet/state).
+struct VehicleSnapshot {
+  std::string vehicle;  // namespace, "/car17"
+  std::string shard;    // the shard that published it
+  core::TrackSnapshot track;
+};
+
 struct FleetCallbacks {
   /// A vehicle's lane_markings writer was discovered (namespace normalised, "/car17").
   /// Called on the discovery thread: must only copy and return.
   std::function<void(const std::string& ns)> on_vehicle_seen;
   std::function<void(const MapRequest&, const RequestId&)> on_map_request;
+  /// A shard announced itself or became alive again / lost its liveliness or left (this
+  /// shard's own announcement included). Listener threads: must only copy and return.
+  std::function<void(const std::string& shard)> on_shard_alive;
+  std::function<void(const std::string& shard)> on_shard_gone;
+  /// A vehicle's snapshot from any shard (this one's included). Listener thread.
+  std::function<void(VehicleSnapshot&&)> on_snapshot;
 };
 
 class FleetEdge {
@@ -33,6 +49,8 @@ class FleetEdge {
   virtual std::unique_ptr<SessionOutput> addVehicle(const std::string& ns, VehicleCallbacks callbacks) = 0;
   /// One /diagnostics sample: one status per vehicle, then the fleet summary.
   virtual void publishDiagnostics(const std::vector<DiagnosticsReport>& reports) = 0;
+  /// A served vehicle's track on lanegeo/fleet/state (kept for late readers).
+  virtual void publishSnapshot(const VehicleSnapshot& snapshot) = 0;
   virtual bool sendReply(const RequestId& request, const MapReply& reply,
                          std::chrono::milliseconds wait) = 0;
   virtual std::string describe() const = 0;

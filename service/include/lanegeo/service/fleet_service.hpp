@@ -5,6 +5,11 @@
 //   worker pool (service.workers): frames of one vehicle in order, vehicles in turn
 //   one immutable map shared by all sessions; load_map swaps it between frames
 //   housekeeping: admits, retires vehicles silent for fleet.idle_timeout_s, /diagnostics
+//   shards (fleet_shards.cpp): every discovered vehicle is known; this shard serves those
+//   whose rendezvous owner over the live shards it is; on a change of the live set it
+//   hands lost vehicles over (a final snapshot, then their entities deleted) and admits
+//   gained ones, which warm-start at their first frame from the newest snapshot read;
+//   every served vehicle's track goes out each fleet.snapshot_period_s
 #pragma once
 
 #include <atomic>
@@ -21,6 +26,7 @@
 #include "lanegeo/service/map_store.hpp"
 #include "lanegeo/service/service_config.hpp"
 #include "lanegeo/service/session_scheduler.hpp"
+#include "lanegeo/service/shard_membership.hpp"
 #include "lanegeo/service/vehicle_session.hpp"
 
 namespace lanegeo::service {
@@ -33,6 +39,9 @@ struct FleetCounters {
   std::atomic<std::uint64_t> vehicles_admitted{0};
   std::atomic<std::uint64_t> vehicles_retired{0};
   std::atomic<std::uint64_t> vehicles_refused{0};  // not admitted, or beyond max_vehicles
+  std::atomic<std::uint64_t> vehicles_handed_over{0};  // lost to another shard (final snapshot sent)
+  std::atomic<std::uint64_t> warm_starts{0};  // first frame continued a snapshot's track
+  std::atomic<std::uint64_t> cold_starts{0};  // first frame without a usable snapshot
 };
 
 class FleetService {
@@ -53,12 +62,17 @@ class FleetService {
   const ServiceStats& fleetStats() const { return fleet_stats_; }  // load_map counters
   std::string profilePath() const { return edge_->describe(); }
   std::string mapSummary() const;
+  const std::string& shardId() const { return shards_.self(); }
+  /// The live shards as this one sees them, sorted, itself included.
+  std::vector<std::string> liveShards() const { return shards_.live(); }
 
  private:
   struct Vehicle : SessionOutput {
     std::unique_ptr<VehicleSession> session;
     std::mutex edge_mutex;
     std::unique_ptr<SessionOutput> edge;  // null before addVehicle returned and once retired
+    std::atomic<bool> first_frame{true};  // the warm start is decided at the first frame
+    double published_stamp = -1e300;      // of the last snapshot sent (housekeeping only)
     void publishPose(const core::Estimate& e) override {
       std::lock_guard<std::mutex> lock(edge_mutex);
       if (edge) edge->publishPose(e);
@@ -75,7 +89,17 @@ class FleetService {
   void onVehicleSeen(const std::string& ns);
   void process(const std::string& ns, QueuedFrame&& frame);
   void admitPending();
+  void admit(const std::string& ns);
+  /// Takes the vehicle out: no more frames, its entities deleted; the session is returned.
+  std::unique_ptr<Vehicle> removeVehicle(const std::string& ns);
   void retireIdle();
+  // fleet_shards.cpp
+  void rebalance();
+  void handOver(const std::string& ns);
+  void publishSnapshots();
+  void onSnapshot(VehicleSnapshot&& snapshot);
+  void warmStart(const std::string& ns, Vehicle& v, double first_stamp);
+  void addShardValues(DiagnosticsReport& fleet) const;
   void publishDiagnostics();
   void housekeepingLoop();
 
@@ -87,7 +111,11 @@ class FleetService {
   mutable std::shared_mutex vehicles_mutex_;
   std::map<std::string, std::unique_ptr<Vehicle>> vehicles_;
   std::mutex seen_mutex_;
-  std::set<std::string> seen_;  // discovered, not yet admitted
+  std::set<std::string> seen_;  // discovered, not yet known
+  std::set<std::string> known_;  // admitted by the config; served here or by another shard (housekeeping)
+  ShardMembership shards_;
+  std::mutex snapshots_mutex_;
+  std::map<std::string, VehicleSnapshot> snapshots_;  // newest per vehicle, read from lanegeo/fleet/state
   MapRequestQueue requests_;
   std::atomic<bool> running_{false};
   std::unique_ptr<FleetEdge> edge_;  // destroyed (explicitly) before the sessions

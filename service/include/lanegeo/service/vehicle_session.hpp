@@ -37,6 +37,12 @@ class VehicleSession {
                const std::atomic<bool>& running);
   /// Counts a frame dropped before process() and publishes its status.
   void drop(double stamp, DropReason reason);
+  /// Before the first frame, on the thread that runs process(): continues the track of
+  /// `snapshot` (another shard's) when it is usable and at most `max_age_s` older than
+  /// `first_stamp`, the first frame's stamp. Returns whether it did (else a cold start).
+  bool warmStart(const core::TrackSnapshot& snapshot, double first_stamp, double max_age_s);
+  /// The track after the last frame used (any thread; invalid before the first).
+  core::TrackSnapshot lastSnapshot() const;
 
   ServiceStats& stats() { return stats_; }
   const ServiceStats& stats() const { return stats_; }
@@ -62,6 +68,7 @@ class VehicleSession {
   std::atomic<std::uint8_t> last_state_{0};
   mutable std::mutex reason_mutex_;
   std::string last_reason_;
+  core::TrackSnapshot last_snapshot_;  // under reason_mutex_
 };
 
 /// Wall-clock seconds of the steady clock (idle and timeout checks).

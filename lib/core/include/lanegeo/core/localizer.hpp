@@ -73,9 +73,10 @@ class Localizer {
   /// used. Defined in localizer_warm_start.cpp.
   TrackSnapshot snapshot() const;
   /// Resets, then continues the track of `snapshot` (another Localizer's, same map and
-  /// config): the next frame is predicted from its pose by the odometry since its stamp
-  /// and the state is its state. Returns false (the Localizer stays reset) when the
-  /// snapshot is not usable (trackSnapshotProblem).
+  /// config): the next frame is predicted from its pose by the odometry since its stamp; a
+  /// TRACKING track resumes DEGRADED (full search area until it is confirmed), other
+  /// states as they were. Returns false (the Localizer stays reset) when the snapshot is
+  /// not usable (trackSnapshotProblem).
   bool warmStart(const TrackSnapshot& snapshot);
 
   const LocalizerConfig& config() const { return config_; }

@@ -1,0 +1,125 @@
+#include "shard_channel.hpp"
+
+#include <unistd.h>
+
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+
+#include "dds_listeners.hpp"
+#include "lanegeo/dds/fleet_convert.hpp"
+#include "lanegeo_fleet/msg/ShardAnnouncementPubSubTypes.h"
+#include "lanegeo_fleet/msg/VehicleStatePubSubTypes.h"
+
+namespace lanegeo::service {
+
+namespace fdds = eprosima::fastdds::dds;
+namespace rtps = eprosima::fastrtps::rtps;
+
+namespace {
+
+template <class Qos>
+Qos durableQos(Qos q) {
+  q.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
+  q.durability().kind = fdds::TRANSIENT_LOCAL_DURABILITY_QOS;
+  q.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
+  q.history().depth = 1;
+  return q;
+}
+
+template <class Qos>
+Qos boundedInstances(Qos q, std::size_t instances) {
+  q.resource_limits().max_instances = static_cast<std::int32_t>(instances);
+  q.resource_limits().max_samples_per_instance = 1;
+  q.resource_limits().max_samples = static_cast<std::int32_t>(instances);
+  return q;
+}
+
+}  // namespace
+
+fdds::DataWriterQos shardWriterQos(double lease_s) {
+  fdds::DataWriterQos q = durableQos(fdds::DataWriterQos(fdds::DATAWRITER_QOS_DEFAULT));
+  // AUTOMATIC: the participant asserts the writer's liveliness every third of the lease,
+  // so a process that dies (kill -9 included) is seen dead by the others one lease later.
+  q.liveliness().kind = fdds::AUTOMATIC_LIVELINESS_QOS;
+  q.liveliness().lease_duration = eprosima::fastrtps::Duration_t(lease_s);
+  q.liveliness().announcement_period = eprosima::fastrtps::Duration_t(lease_s / 3.0);
+  return q;
+}
+
+fdds::DataWriterQos stateWriterQos(std::size_t instances) {
+  return boundedInstances(durableQos(fdds::DataWriterQos(fdds::DATAWRITER_QOS_DEFAULT)), instances);
+}
+
+fdds::DataReaderQos stateReaderQos(std::size_t instances) {
+  return boundedInstances(durableQos(fdds::DataReaderQos(fdds::DATAREADER_QOS_DEFAULT)), instances);
+}
+
+void ShardListener::on_data_available(fdds::DataReader* reader) {
+  lanegeo_fleet::msg::ShardAnnouncement msg;
+  fdds::SampleInfo info;
+  for (int i = 0; i < kMaxTakesPerCallback; ++i) {
+    if (reader->take_next_sample(&msg, &info) != ReturnCode_t::RETCODE_OK) return;
+    if (info.valid_data) {
+      const std::string id = msg.shard_id().c_str();
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        shard_of_writer_[rtps::iHandle2GUID(info.publication_handle)] = id;
+      }
+      alive_(id);
+    } else if (info.instance_state != fdds::ALIVE_INSTANCE_STATE) {
+      report(info.publication_handle, false);  // disposed or no writers: the shard left
+    }
+  }
+}
+
+void ShardListener::on_liveliness_changed(fdds::DataReader*, const fdds::LivelinessChangedStatus& s) {
+  // The lease of one announcement writer expired (not_alive grew) or came back.
+  if (s.not_alive_count_change > 0) report(s.last_publication_handle, false);
+  else if (s.alive_count_change > 0) report(s.last_publication_handle, true);
+}
+
+void ShardListener::on_subscription_matched(fdds::DataReader*, const fdds::SubscriptionMatchedStatus& s) {
+  if (s.current_count_change < 0) report(s.last_publication_handle, false);  // a shard's writer left
+}
+
+void ShardListener::report(const rtps::InstanceHandle_t& writer, bool alive) {
+  std::string id;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const auto it = shard_of_writer_.find(rtps::iHandle2GUID(writer));
+    if (it == shard_of_writer_.end()) return;  // its announcement was not read yet
+    id = it->second;
+  }
+  (alive ? alive_ : gone_)(id);
+}
+
+ShardChannel::ShardChannel(dds::Participant& p, std::mutex& mutex, const ServiceConfig& config,
+                           const FleetCallbacks& cb)
+    : shard_listener_(cb.on_shard_alive, cb.on_shard_gone), shard_id_(config.fleet.shard_id) {
+  const std::size_t instances = 8 * config.fleet.max_vehicles;  // as FleetService's known vehicles
+  state_listener_ = makeListener<lanegeo_fleet::msg::VehicleState>(
+      [f = cb.on_snapshot](const lanegeo_fleet::msg::VehicleState& m, const fdds::SampleInfo&) {
+        f(VehicleSnapshot{m.vehicle().c_str(), m.shard_id().c_str(), dds::fromVehicleStateMsg(m)});
+      });
+  lanegeo_fleet::msg::ShardAnnouncement hello;
+  hello.shard_id(shard_id_);
+  char host[64] = {};
+  if (gethostname(host, sizeof(host) - 1) == 0) hello.host(host);
+  hello.pid(static_cast<std::uint32_t>(getpid()));
+  hello.lease_s(config.fleet.shard_lease_s);
+  std::lock_guard<std::mutex> lock(mutex);
+  auto& shards = p.topic<lanegeo_fleet::msg::ShardAnnouncementPubSubType>(kShardsTopic);
+  // The reader requests no lease of its own (infinite): it watches each writer's offered one.
+  p.createReader(shards, durableQos(fdds::DataReaderQos(fdds::DATAREADER_QOS_DEFAULT)), &shard_listener_);
+  auto& announcer = p.createWriter(shards, shardWriterQos(config.fleet.shard_lease_s));
+  if (announcer.write(&hello) != true) throw dds::DdsError("lanegeo/fleet/shards: the announcement was not written");
+  auto& state = p.topic<lanegeo_fleet::msg::VehicleStatePubSubType>(kStateTopic);
+  state_writer_ = &p.createWriter(state, stateWriterQos(instances));
+  p.createReader(state, stateReaderQos(instances), state_listener_.get());
+}
+
+void ShardChannel::publish(const VehicleSnapshot& s) {
+  auto msg = dds::toVehicleStateMsg(s.vehicle, shard_id_, s.track);
+  state_writer_->write(&msg);
+}
+
+}  // namespace lanegeo::service

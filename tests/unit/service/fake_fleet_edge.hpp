@@ -1,0 +1,71 @@
+// A FleetEdge without a network for the fleet service's unit tests: one FakeEdge per
+// vehicle (kept after the vehicle's entities are deleted, which it counts), the snapshots
+// published, and the callbacks the service gave it.
+#pragma once
+
+#include <atomic>
+#include <chrono>
+#include <map>
+#include <memory>
+#include <thread>
+
+#include "fake_edge.hpp"
+#include "lanegeo/service/fleet_edge.hpp"
+
+namespace lanegeo::test {
+
+/// One vehicle's entities: a FakeEdge for what it publishes; counts its deletion.
+struct FakeVehicle : service::SessionOutput {
+  FakeVehicle(FakeEdge& out, std::atomic<int>& deleted) : out_(out), deleted_(deleted) {}
+  ~FakeVehicle() override { deleted_++; }
+  void publishPose(const core::Estimate& e) override { out_.publishPose(e); }
+  void publishStatus(const service::StatusReport& s) override { out_.publishStatus(s); }
+  FakeEdge& out_;
+  std::atomic<int>& deleted_;
+};
+
+class FakeFleetEdge : public service::FleetEdge {
+ public:
+  explicit FakeFleetEdge(service::FleetCallbacks fleet_cb) : callbacks(std::move(fleet_cb)) {}
+  std::unique_ptr<service::SessionOutput> addVehicle(const std::string& ns, service::VehicleCallbacks cb) override {
+    std::lock_guard<std::mutex> lock(mutex);
+    auto& v = vehicles[ns];
+    if (!v) v = std::make_unique<FakeEdge>(service::EdgeCallbacks{cb.on_odometry, cb.on_detections, {}});
+    v->callbacks.on_odometry = cb.on_odometry;
+    v->callbacks.on_detections = cb.on_detections;
+    return std::make_unique<FakeVehicle>(*v, deleted);
+  }
+  void publishDiagnostics(const std::vector<service::DiagnosticsReport>&) override {}
+  void publishSnapshot(const service::VehicleSnapshot& s) override {
+    std::lock_guard<std::mutex> lock(mutex);
+    snapshots.push_back(s);
+  }
+  bool sendReply(const service::RequestId&, const service::MapReply&, std::chrono::milliseconds) override {
+    return true;
+  }
+  std::string describe() const override { return "fake fleet edge"; }
+  FakeEdge* vehicle(const std::string& ns) {
+    std::lock_guard<std::mutex> lock(mutex);
+    const auto it = vehicles.find(ns);
+    return it == vehicles.end() ? nullptr : it->second.get();
+  }
+
+  service::FleetCallbacks callbacks;
+  std::mutex mutex;
+  std::map<std::string, std::unique_ptr<FakeEdge>> vehicles;
+  std::vector<service::VehicleSnapshot> snapshots;  // published, in order
+  std::atomic<int> deleted{0};
+};
+
+/// Polls `done` every 10 ms for at most `timeout`.
+template <class Done>
+bool eventually(Done done, std::chrono::milliseconds timeout = std::chrono::seconds(20)) {
+  const auto end = std::chrono::steady_clock::now() + timeout;
+  while (!done()) {
+    if (std::chrono::steady_clock::now() > end) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return true;
+}
+
+}  // namespace lanegeo::test

@@ -108,8 +108,12 @@ ShardChannel::ShardChannel(dds::Participant& p, std::mutex& mutex, const Service
   hello.lease_s(config.fleet.shard_lease_s);
   std::lock_guard<std::mutex> lock(mutex);
   auto& shards = p.topic<lanegeo_fleet::msg::ShardAnnouncementPubSubType>(kShardsTopic);
-  // The reader requests no lease of its own (infinite): it watches each writer's offered one.
-  p.createReader(shards, durableQos(fdds::DataReaderQos(fdds::DATAREADER_QOS_DEFAULT)), &shard_listener_);
+  // The reader requests the same lease (a writer offering a longer one does not match: a
+  // fleet's shards share service.fleet.shard_lease_s).
+  fdds::DataReaderQos reader_qos = durableQos(fdds::DataReaderQos(fdds::DATAREADER_QOS_DEFAULT));
+  reader_qos.liveliness().kind = fdds::AUTOMATIC_LIVELINESS_QOS;
+  reader_qos.liveliness().lease_duration = eprosima::fastrtps::Duration_t(config.fleet.shard_lease_s);
+  p.createReader(shards, reader_qos, &shard_listener_);
   auto& announcer = p.createWriter(shards, shardWriterQos(config.fleet.shard_lease_s));
   if (announcer.write(&hello) != true) throw dds::DdsError("lanegeo/fleet/shards: the announcement was not written");
   auto& state = p.topic<lanegeo_fleet::msg::VehicleStatePubSubType>(kStateTopic);

@@ -27,6 +27,10 @@ lanegeo_add_gtest(NAME test_fleet_replay SOURCES test_fleet_replay.cpp
                   LIBS lanegeo_service_test_support LABELS integration TIMEOUT 300)
 target_compile_definitions(test_fleet_replay PRIVATE
   LANEGEO_FLEET_TEST_VEHICLES=${LANEGEO_FLEET_TEST_VEHICLES})
-foreach(t test_service_replay test_service_load_map test_service_bad_samples test_fleet_replay)
+# Two --fleet shards, six real-time vehicles, a kill -9 of one shard (~40 s).
+lanegeo_add_gtest(NAME test_fleet_shards_failover SOURCES test_fleet_shards.cpp
+                  LIBS lanegeo_service_test_support lanegeo_service LABELS integration TIMEOUT 180)
+foreach(t test_service_replay test_service_load_map test_service_bad_samples test_fleet_replay
+          test_fleet_shards_failover)
   add_dependencies(${t} ${service_test_deps})
 endforeach()

@@ -4,6 +4,7 @@ add_library(lanegeo_dds STATIC
   dds/src/participant.cpp
   dds/src/convert.cpp
   dds/src/topics.cpp
+  dds/src/fleet_convert.cpp
 )
 target_include_directories(lanegeo_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/dds/include)
 # Samples convert to core types only (core::DetectionFrame, core::yawFromQuaternion): no
@@ -30,6 +31,10 @@ add_library(lanegeo_service STATIC
   src/localization_service.cpp
   src/fleet_node.cpp
   src/fleet_service.cpp
+  src/rendezvous.cpp
+  src/shard_membership.cpp
+  src/fleet_shards.cpp
+  src/shard_channel.cpp
 )
 target_include_directories(lanegeo_service PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # lanegeo_io for the map loaders and the config reader; never lanegeo_eval (prior

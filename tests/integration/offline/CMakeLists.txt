@@ -27,11 +27,12 @@ set_tests_properties(offline_regression_real_maps PROPERTIES
   ENVIRONMENT "${offline_regression_test_TEST_ENVIRONMENT}")
 
 # Multi-seed regression of issue 10: the full method on the envelope noise, both map styles,
-# seeds 1-10, drives cut to 0.7-2 km (test_multi_seed_regression.cpp). Median and every-seed
+# seeds 1-10, drives cut to 0.35-2 km (test_multi_seed_regression.cpp). Median and every-seed
 # checks; what today's method meets is in `make test` (multi_seed_regression), the rest
 # under label `targets` (multi_seed_regression_targets); the split is a gtest filter
 # (multi_seed_split.cmake). Each entry simulates and runs the drives it needs on 2 threads:
-# 6 drives x 10 seeds, about 6 min of CPU, 3 min wall on a quiet 2-core machine.
+# 8 drives x 10 seeds (6 generated, 2 slow drives over the shared Karlsruhe map), about
+# 8.5 min of CPU, 4.5 min wall for all checks on a quiet 2-core machine.
 lanegeo_add_gtest(NAME multi_seed_regression_test
   SOURCES test_multi_seed_regression.cpp multi_seed_runs.cpp
   LIBS lanegeo_eval lanegeo_sim lanegeo_io

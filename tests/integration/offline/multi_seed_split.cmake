@@ -1,14 +1,17 @@
-# Which multi-seed checks today's method meets: measured 2026-12-16 with re-acquisition and
-# the merged core changes (seeds 1-10, no wall-clock limits, deterministic; the table in the
-# README). Moved out then: HdLongitudinalMedian/rural_hd (ratio 1.004 > 1) and
-# EllipseShareMedian/town_rural_hd (0.997 > 0.99); moved in: AerialRpeEverySeed on rural
-# and town-rural (max 0.049 / 0.054 m), HdNoWrongLaneEverySeed on rural and town-rural
-# (longest 0.8 / 0.4 s). They run in `make test`
+# Which multi-seed checks today's method meets: measured 2026-12-16 (evening) after the
+# tangent test of the association and the marking ends' share of the published covariance
+# (seeds 1-10, no wall-clock limits, deterministic; the table in the README). Moved in then:
+# EllipseShareMedian on urban, rural and town-rural aerial (0.930 / 0.973 / 0.978) and on
+# the slow Karlsruhe HD drive (0.972), LostAtMost5sEverySeed everywhere but the slow
+# Karlsruhe aerial drive (seed 2: 5.3 s), the Karlsruhe drives' jitter, coverage and HD
+# longitudinal checks. Nothing moved out. They run in `make test`
 # (multi_seed_regression); every other check is a target (multi_seed_regression_targets,
 # label `targets`, `make test-targets`). A check moves here when the method meets it; its
 # bound never changes. A check of the other map style is skipped wherever it is listed.
 # Close to their bounds (re-measure after a change of the method): HdNoWrongLaneEverySeed/
-# rural_hd 0.8 s (<= 1 s), AerialRpeEverySeed/town_rural_aerial 0.054 m (<= 0.06).
+# rural_hd 0.8 s (<= 1 s), AerialRpeEverySeed/town_rural_aerial 0.055 m (<= 0.06),
+# LostAtMost5sEverySeed/karlsruhe_slow_hd 4.1 s (<= 5 s), EllipseShareMedian/
+# town_rural_aerial 0.978 and karlsruhe_slow_hd 0.972 (<= 0.99).
 set(multi_seed_met_list
   "*AerialAteMedian/urban_aerial"
   "*AerialRpeEverySeed/rural_aerial"
@@ -18,12 +21,18 @@ set(multi_seed_met_list
   "*AerialRpeMedian/town_rural_aerial"
   "*AerialRpeMedian/urban_aerial"
   "*CoverageEverySeed/*"
+  "*EllipseShareMedian/karlsruhe_slow_hd"
+  "*EllipseShareMedian/rural_aerial"
+  "*EllipseShareMedian/town_rural_aerial"
+  "*EllipseShareMedian/urban_aerial"
   "*EllipseShareMedian/urban_hd"
   "*HdLateralEverySeed/urban_hd"
   "*HdLateralMedian/rural_hd"
   "*HdLateralMedian/town_rural_hd"
   "*HdLateralMedian/urban_hd"
+  "*HdLongitudinalEverySeed/karlsruhe_slow_hd"
   "*HdLongitudinalEverySeed/urban_hd"
+  "*HdLongitudinalMedian/karlsruhe_slow_hd"
   "*HdLongitudinalMedian/town_rural_hd"
   "*HdLongitudinalMedian/urban_hd"
   "*HdNoWrongLaneEverySeed/rural_hd"
@@ -32,6 +41,13 @@ set(multi_seed_met_list
   "*HdNoWrongLaneMedian/rural_hd"
   "*HdNoWrongLaneMedian/town_rural_hd"
   "*HdNoWrongLaneMedian/urban_hd"
+  "*LostAtMost5sEverySeed/karlsruhe_slow_hd"
+  "*LostAtMost5sEverySeed/rural_aerial"
+  "*LostAtMost5sEverySeed/rural_hd"
+  "*LostAtMost5sEverySeed/town_rural_aerial"
+  "*LostAtMost5sEverySeed/town_rural_hd"
+  "*LostAtMost5sEverySeed/urban_aerial"
+  "*LostAtMost5sEverySeed/urban_hd"
   "*NoAddedJitterEverySeed/*"
   "*NoAddedJitterMedian/*")
 list(JOIN multi_seed_met_list ":" multi_seed_met)

@@ -31,7 +31,7 @@ sim::SimulatedDrive simulate(const DriveCase& drive, std::uint64_t seed) {
   }
   io::MapLoadOptions load;
   load.projection = {io::Projection::Type::Utm, {49.0, 8.4}};
-  const io::MapData map = io::loadMap(dataDir() + "/" + drive.map_file, load);
+  const io::MapData map = io::loadMap(mapPathOf(drive), load);
   sim::MapDriveSpec spec;
   spec.length_km = drive.length_km;
   spec.speed_limit_kmh = drive.speed_limit_kmh;
@@ -75,6 +75,10 @@ std::string fixed(double v, int decimals) {
 }
 
 }  // namespace
+
+std::string mapPathOf(const DriveCase& drive) {
+  return drive.map_file.empty() ? std::string() : dataDir() + "/" + drive.map_file;
+}
 
 core::LocalizerConfig loadIndependentConfig(const std::string& preset) {
   core::LocalizerConfig c = core::presetConfig(preset);

@@ -49,6 +49,10 @@ struct DriveResults {
 /// hit now and then and change the figures.
 core::LocalizerConfig loadIndependentConfig(const std::string& preset);
 
+/// Path of a map drive's map: LANEGEO_DATA_DIR (else LANEGEO_SOURCE_DIR/../shared/data,
+/// else ../shared/data) / drive.map_file; empty for a scenario drive.
+std::string mapPathOf(const DriveCase& drive);
+
 /// Runs `config` on `drive` for every seed of `seeds`, `threads` seeds at a time (results do
 /// not depend on the thread count).
 DriveResults runSeeds(const DriveCase& drive, const std::vector<std::uint64_t>& seeds,

@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <iostream>
@@ -99,6 +100,11 @@ const Bound kLost = [](double v) { return v <= 5.0; };          // LOST never lo
 
 class MultiSeed : public ::testing::TestWithParam<DriveCase> {
  protected:
+  void SetUp() override {  // as the other tests over the shared maps: skipped, saying why
+    const std::string map = mapPathOf(GetParam());
+    if (!map.empty() && !std::filesystem::exists(map))
+      GTEST_SKIP() << "shared map " << map << " not found (set LANEGEO_DATA_DIR)";
+  }
   const DriveResults& r() const { return results(GetParam()); }
   bool hd() const { return GetParam().hd_map; }
 };

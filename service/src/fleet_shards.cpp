@@ -1,8 +1,11 @@
 // FleetService's shard part: which known vehicles this shard serves (rendezvous hashing
 // over the live shards), handovers with a final snapshot, the periodic snapshots, and the
 // warm start of a gained vehicle from the newest snapshot read.
+#include <iomanip>
+#include <iostream>
 #include <sstream>
 
+#include "lanegeo/core/estimate.hpp"
 #include "lanegeo/service/fleet_service.hpp"
 #include "lanegeo/service/rendezvous.hpp"
 
@@ -64,13 +67,24 @@ void FleetService::onSnapshot(VehicleSnapshot&& s) {
 
 void FleetService::warmStart(const std::string& ns, Vehicle& v, double first_stamp) {
   core::TrackSnapshot track;
+  std::string from;
   {
     std::lock_guard<std::mutex> lock(snapshots_mutex_);
     const auto it = snapshots_.find(ns);
-    if (it != snapshots_.end()) track = it->second.track;
+    if (it != snapshots_.end()) {
+      track = it->second.track;
+      from = it->second.shard;
+    }
   }
   const bool warm = track.valid && v.session->warmStart(track, first_stamp, config_.fleet.warm_start_max_age_s);
   (warm ? counters_.warm_starts : counters_.cold_starts)++;
+  if (from.empty()) return;  // a vehicle new to the fleet: a cold start is its normal start
+  // A handover: say how it went (an operator's first question after a shard died).
+  std::ostringstream msg;
+  msg << "lanegeo-service: fleet: " << ns << ": " << (warm ? "warm" : "cold") << " start from " << from
+      << "'s snapshot of " << std::fixed << std::setprecision(2) << (first_stamp - track.stamp) << " s before its first frame ("
+      << core::toString(track.state) << (warm ? ")" : "; older than warm_start_max_age_s, or not usable)") << "\n";
+  std::cerr << msg.str();
 }
 
 void FleetService::addShardValues(DiagnosticsReport& fleet) const {

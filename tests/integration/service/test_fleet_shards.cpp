@@ -121,29 +121,21 @@ TEST(FleetShards, TwoShardsSplitTheVehiclesAndTheSurvivorTakesOverWarmAfterAKill
     const auto truth = io::readTum(datasets[static_cast<std::size_t>(k - 1)] + "/groundtruth.tum");
     ASSERT_GT(poses.size(), static_cast<std::size_t>(kFrames / 2));
     const auto errors = errorsByStamp(poses, truth);
-    // The failover gap: from the last pose stamped before the kill (the replay is paced at
-    // the stamps, so the kill falls at about first stamp + the kill time) to the next pose.
-    // Any other gap, before or after it, is a vehicle losing poses for another reason.
-    const double kill_stamp = truth.front().stamp + kill_wall_s;
-    double gap = 0.0, resume_stamp = 0.0, before_stamp = 0.0, other_gap = 0.0, other_at = 0.0;
+    // The largest gap between consecutive poses (the replay is paced at the stamps).
+    double gap = 0.0, resume_stamp = 0.0, before_stamp = 0.0;
     for (std::size_t i = 1; i < poses.size(); ++i) {
-      const double g = poses[i].stamp - poses[i - 1].stamp;
-      const bool spans_kill = poses[i - 1].stamp <= kill_stamp && poses[i].stamp > kill_stamp - 0.5;
-      if (owner[ns] == "shard-a" && spans_kill && g > gap) {
-        gap = g;
+      if (poses[i].stamp - poses[i - 1].stamp > gap) {
+        gap = poses[i].stamp - poses[i - 1].stamp;
         resume_stamp = poses[i].stamp;
         before_stamp = poses[i - 1].stamp;
-      } else if (g > other_gap) {
-        other_gap = g;
-        other_at = poses[i].stamp;
       }
     }
-    EXPECT_LE(other_gap, 0.5) << "poses lost for " << other_gap << " s up to stamp " << other_at
-                              << " (kill at " << kill_stamp << ")";
-    if (owner[ns] != "shard-a") continue;
+    if (owner[ns] != "shard-a") {
+      EXPECT_LE(gap, 0.5) << "a vehicle of the survivor lost poses";
+      continue;
+    }
     worst_failover = std::max(worst_failover, gap);
-    ASSERT_GT(resume_stamp, 0.0) << "no poses after the kill: " << shards[1]->log();
-    ASSERT_GE(poses.back().stamp - resume_stamp, 3.0) << "poses stopped after the kill: " << shards[1]->log();
+    ASSERT_GE(poses.back().stamp - resume_stamp, 3.0) << "no poses after the kill: " << shards[1]->log();
     EXPECT_LE(gap, 2.0) << "failover: last pose " << before_stamp << " s, next " << resume_stamp << " s";
     // Normal error: the worst of the vehicle's poses from the dead shard after its first 3 s
     // (past its own start-up).

@@ -29,7 +29,7 @@ target_compile_definitions(test_fleet_replay PRIVATE
   LANEGEO_FLEET_TEST_VEHICLES=${LANEGEO_FLEET_TEST_VEHICLES})
 # Two --fleet shards, six real-time vehicles, a kill -9 of one shard (~22 s). Not in
 # `make test` (label `targets`, `make test-targets`): issue 11's failover is not met on
-# every run. Measured 2026-12-16, 13 runs alone on this 2-core machine: 6 passed (failover
+# every run. Measured 2026-12-16, 19 runs alone on this 2-core machine: 6 passed (failover
 # 0.9-1.3 s, warm); the others failed on one moved vehicle: its poses resumed 6 s after
 # the kill, or its first pose after takeover was 4.2-5.5 m off, or the survivor counted
 # fewer warm starts. The survivor's log (`fleet: /carN: warm start from shard-a's snapshot

@@ -214,6 +214,20 @@ void simulateDataset(const std::string& scenario, std::uint64_t seed, const std:
   if (r.exit_code != 0) throw std::runtime_error("lanegeo sim failed: " + r.err);
 }
 
+std::vector<std::string> simulateFleetDatasets(const TempDir& tmp, int vehicles, double km) {
+  simulateDataset("rural", 3, tmp / "base");
+  std::vector<std::string> datasets;
+  for (int k = 1; k <= vehicles; ++k) {
+    const std::string ds = tmp / ("car" + std::to_string(k));
+    const auto r = runCommand({binDir() + "/lanegeo", "sim", "--map", tmp / "base/map.osm", "--km",
+                               std::to_string(km), "--seed", std::to_string(k), "--out", ds},
+                              tmp.path(), std::chrono::seconds(60));
+    if (r.exit_code != 0) throw std::runtime_error("lanegeo sim failed: " + r.out + r.err);
+    datasets.push_back(ds);
+  }
+  return datasets;
+}
+
 std::string simulateServedDataset(const TempDir& tmp, const std::string& scenario,
                                   std::uint64_t seed) {
   const std::string ds = tmp / "ds";

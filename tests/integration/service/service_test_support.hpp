@@ -129,6 +129,11 @@ void appendNoTimeBudgets(const std::string& config_path);
 /// `lanegeo sim SCENARIO --seed SEED --out DIR` (a dataset directory with map.osm).
 void simulateDataset(const std::string& scenario, std::uint64_t seed, const std::string& dir);
 
+/// A fleet's drives: the rural scenario (seed 3) as `tmp`/base, then `vehicles` distinct
+/// drives of `km` over its map (seeds 1..vehicles) as `tmp`/car1, car2, ...; every dataset
+/// carries the same map. Returns the datasets' directories. Throws when `lanegeo sim` fails.
+std::vector<std::string> simulateFleetDatasets(const TempDir& tmp, int vehicles, double km);
+
 /// simulateDataset into `tmp`/ds, and `tmp`/lanegeo.yaml: a service config with that
 /// dataset's map as start-up map and `tmp` as the allowed dir. Returns the dataset dir.
 std::string simulateServedDataset(const TempDir& tmp, const std::string& scenario,

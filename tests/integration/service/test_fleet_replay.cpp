@@ -31,19 +31,10 @@ std::string fileText(const std::string& path) {
 
 TEST(FleetReplay, EveryVehicleGetsTheTrajectoryOfItsOfflineRun) {
   TempDir tmp;
-  simulateDataset("rural", 3, tmp / "base");
   // Distinct drives (seeds 1..N) over the base map; each dataset carries the same map.
-  std::vector<std::string> datasets;
-  for (int k = 1; k <= kVehicles; ++k) {
-    const std::string ds = tmp / ("car" + std::to_string(k));
-    const auto sim = runCommand({binDir() + "/lanegeo", "sim", "--map", tmp / "base/map.osm", "--km", "0.15",
-                                 "--seed", std::to_string(k), "--out", ds},
-                                tmp.path(), std::chrono::seconds(60));
-    ASSERT_EQ(sim.exit_code, 0) << sim.out << sim.err;
-    if (k > 1) {
-      ASSERT_EQ(fileText(ds + "/map.osm"), fileText(datasets[0] + "/map.osm"));
-    }
-    datasets.push_back(ds);
+  const std::vector<std::string> datasets = simulateFleetDatasets(tmp, kVehicles, 0.15);
+  for (std::size_t k = 1; k < datasets.size(); ++k) {
+    ASSERT_EQ(fileText(datasets[k] + "/map.osm"), fileText(datasets[0] + "/map.osm"));
   }
   ServiceConfigSpec spec;
   spec.startup_map = datasets[0] + "/map.osm";

@@ -43,16 +43,7 @@ std::map<double, double> errorsByStamp(const std::vector<core::StampedPose>& pos
 
 TEST(FleetShards, TwoShardsSplitTheVehiclesAndTheSurvivorTakesOverWarmAfterAKill) {
   TempDir tmp;
-  simulateDataset("rural", 3, tmp / "base");
-  std::vector<std::string> datasets;
-  for (int k = 1; k <= kVehicles; ++k) {
-    const std::string ds = tmp / ("car" + std::to_string(k));
-    const auto sim = runCommand({binDir() + "/lanegeo", "sim", "--map", tmp / "base/map.osm", "--km", "0.4",
-                                 "--seed", std::to_string(k), "--out", ds},
-                                tmp.path(), std::chrono::seconds(60));
-    ASSERT_EQ(sim.exit_code, 0) << sim.out << sim.err;
-    datasets.push_back(ds);
-  }
+  const std::vector<std::string> datasets = simulateFleetDatasets(tmp, kVehicles, 0.4);
   const std::uint32_t domain = serviceTestDomain();
   std::vector<std::unique_ptr<ServiceUnderTest>> shards;
   for (const auto& id : kShards) {

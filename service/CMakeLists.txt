@@ -37,8 +37,8 @@ add_library(lanegeo_service STATIC
   src/shard_channel.cpp
 )
 target_include_directories(lanegeo_service PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-# lanegeo_io for the map loaders and the config reader; never lanegeo_eval (prior
-# interpolation is core's).
+# lanegeo_io for the map loaders and the config reader. Prior interpolation is core's
+# (lanegeo/core/prior_interpolation.hpp): the offline evaluation library is not linked.
 target_link_libraries(lanegeo_service PUBLIC lanegeo_dds lanegeo_core lanegeo_io
                                       PRIVATE yaml-cpp)
 lanegeo_target_warnings(lanegeo_service)

@@ -280,8 +280,16 @@ void WindowGraph::applyCorrection(const Pose2& correction) {
     f.x = Eigen::Vector3d(moved.x, moved.y, f.x.z() + correction.yaw);
     f.landmarks.clear();
   }
-  const Pose2 moved = correction.compose(fromVector(prior_mean_));
-  prior_mean_ = Eigen::Vector3d(moved.x, moved.y, prior_mean_.z() + correction.yaw);
+  // The prior is re-anchored at the oldest pose as moved, not moved with it: its mean is
+  // where the prior was, which is not where the track was. On a young window the prior is
+  // the gauge at the first frame's odometry pose (σ graph.initial_sigma_*) and the frames
+  // sat metres from it, held there by their landmarks; with those dropped, a moved prior
+  // would pull the moved track back onto the odometry's bias (along a straight road, all
+  // the way). On a full window the prior is the marginal of the frames gone, whose mean is
+  // the oldest pose as it was estimated then (close to its estimate now).
+  const Pose2 moved = frames_.empty() ? correction.compose(fromVector(prior_mean_)) : fromVector(frames_[0].x);
+  prior_mean_ = frames_.empty() ? Eigen::Vector3d(moved.x, moved.y, prior_mean_.z() + correction.yaw)
+                                : frames_[0].x;
   // The prior's information rotates with its mean: Λ' = T Λ Tᵀ, T = diag(R_c, 1).
   Eigen::Matrix3d t = Eigen::Matrix3d::Identity();
   t.topLeftCorner<2, 2>() = correction.rotation();

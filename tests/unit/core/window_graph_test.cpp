@@ -126,6 +126,28 @@ TEST(WindowGraph, ApplyCorrectionMovesEveryPose) {
   EXPECT_NEAR(after.yaw, expected.yaw, 1e-12);
 }
 
+// A young window: one frame whose landmarks had held it 5 m from its odometry pose (the
+// gauge prior's mean). A re-acquisition confirms the pose (identity correction) and drops
+// the landmarks: the prior is re-anchored at the pose, so the solve keeps it. Hand-computed:
+// the re-anchored prior (σ 3 m, information 1/9) at x = 0 and the weak absolute prior
+// (σ 75 m, 1/5625) at the odometry x = 5 give x = 5 · (1/5625) / (1/9 + 1/5625) = 45/5634.
+// (The prior moved with the pose instead would give x ≈ 5: the odometry's bias.)
+TEST(WindowGraph, ApplyCorrectionReanchorsThePriorAtTheMovedTrack) {
+  WindowGraphConfig cfg;
+  cfg.max_iterations = 20;
+  cfg.motion_prior_sigma_accel_mps2 = 0.0;
+  WindowGraph g(cfg);
+  g.addFrame(0.0, Pose2{5.0, 0.0, 0.0}, Pose2{0.0, 0.0, 0.0}, {});
+  g.applyCorrection(Pose2{});
+  g.solve();
+  EXPECT_NEAR(g.pose(0).x, 45.0 / 5634.0, 1e-6);
+  EXPECT_NEAR(g.pose(0).y, 0.0, 1e-9);
+  // A real move carries the anchor along: 1 m across the road.
+  g.applyCorrection(Pose2{0.0, 1.0, 0.0});
+  g.solve();
+  EXPECT_NEAR(g.pose(0).y, 5625.0 / 5634.0, 1e-6);  // (1/9) / (1/9 + 1/5625)
+}
+
 TEST(WindowGraph, PointToPointLandmarkFixesTheAlongTrackCoordinate) {
   // One frame, odometry and initial estimate at the origin (prior sigma 3 m on x, y).
   // Point-to-line landmarks on the line y = 0 (normal (0, 1)), detections (x_k, 0) with

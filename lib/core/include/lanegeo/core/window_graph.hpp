@@ -112,9 +112,10 @@ class WindowGraph {
   const std::vector<GraphLandmark>& landmarksOf(std::size_t k) const { return frames_[k].landmarks; }
   Eigen::Matrix3d newestCovariance() const { return newest_covariance_; }
   std::size_t size() const { return frames_.size(); }
-  /// Moves every pose and the prior mean by the world transform `correction` (left
-  /// composition) and drops the landmarks of the frames already in the window (their
-  /// associations were made at the old poses). Used for relocalisation.
+  /// Moves every pose by the world transform `correction` (left composition), drops the
+  /// landmarks of the frames already in the window (their associations were made at the
+  /// old poses) and re-anchors the prior's mean at the moved oldest pose (its information
+  /// rotated with the correction). Used for relocalisation, re-acquisition, warm starts.
   void applyCorrection(const Pose2& correction);
   void clear();
 

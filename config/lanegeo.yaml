@@ -202,6 +202,8 @@ localizer:
     lost_after_frames: 30                   # consecutive bad frames -> LOST (Φ widened)
     recover_after_frames: 3                 # consecutive good frames -> TRACKING
     lost_search_scale: 2.0                  # Φ multiplier while LOST
+    warm_start_frames: 3                    # frames, after a fleet warm start each re-acquires (until accepted) over ...
+    warm_start_search_scale: 0.4            # ... Φ times this (±2 m: the handover's drift, not a dash period); re-acquisition off: the search box
 
   # InputConfig: validation and caps of each frame
   input:

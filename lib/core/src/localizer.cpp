@@ -42,6 +42,7 @@ void Localizer::reset() {
   machine_.reset();
   has_last_ = false;
   doubt_since_stamp_ = 0.0;
+  warm_frames_left_ = 0;
   frames_since_attempt_ = config_.reacquisition.period_frames;  // first attempt at once
   reacquisition_note_.clear();
 }
@@ -146,7 +147,15 @@ SearchArea Localizer::searchArea(double s) const {
   if (state == TrackingState::Degraded || state == TrackingState::Initializing ||
       !config_.self_tuning.enabled)
     return phi;
-  return selfTunedSearchArea(phi, s, config_.self_tuning.s_min_per_m);  // Eq. 8
+  const SearchArea tuned = selfTunedSearchArea(phi, s, config_.self_tuning.s_min_per_m);  // Eq. 8
+  // After a warm start the handover's drift is taken out by a re-acquisition (reacquireIfDue);
+  // without one, the warm-start box. Not as a fallback when a re-acquisition could not run
+  // (too few points): DC-SAC picks the along-track position anywhere in the box on a
+  // straight road (2.2 m off on the fleet test's car6), NN at worst misses a frame.
+  if (warm_frames_left_ == 0 || config_.reacquisition.enabled) return tuned;
+  const SearchArea handover = phi.scaled(config_.state.warm_start_search_scale);
+  return {std::max(tuned.x_m, handover.x_m), std::max(tuned.y_m, handover.y_m),
+          std::max(tuned.yaw_rad, handover.yaw_rad)};
 }
 
 void Localizer::processFrame(const Frame& f, Estimate& e) {
@@ -173,6 +182,7 @@ void Localizer::processFrame(const Frame& f, Estimate& e) {
   reacquireIfDue(f, s, e);
   // 4 search area (Eq. 8 or static, widened by the state), local map, DC-SAC / NN; 5 landmarks
   e.search_area = searchArea(e.pseudo_entropy_per_m);
+  if (warm_frames_left_ > 0) --warm_frames_left_;
   s.initial = s.predicted;
   associate(s, e);
   // 6 the window: add the frame (predict-only frames keep the odometry chain), solve

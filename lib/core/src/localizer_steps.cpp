@@ -25,9 +25,14 @@ void Localizer::moveTrack(const Pose2& world_correction) {
 void Localizer::reacquireIfDue(const Frame& f, Step& s, Estimate& e) {
   const ReacquisitionConfig& rc = config_.reacquisition;
   ++frames_since_attempt_;
-  if (!rc.enabled || !map_ || map_->empty() || machine_.state() == TrackingState::Tracking) return;
+  // The first state.warm_start_frames after a warm start (still TRACKING) try one each,
+  // over the handover's drift (Φ · warm_start_search_scale): where the along-track position
+  // is ambiguous a re-acquisition keeps it (DC-SAC in a box would pick it anywhere in the
+  // box). Accepted, the attempts end; either way the frame searches the self-tuned area.
+  const bool handover = warm_frames_left_ > 0;
+  if (!rc.enabled || !map_ || map_->empty() || (machine_.state() == TrackingState::Tracking && !handover)) return;
   if (history_.isPriorJump(f.prior)) history_.clear();  // the stack would mix two worlds
-  if (frames_since_attempt_ < rc.period_frames || history_.frames() + 1 < rc.min_frames) return;
+  if (!handover && (frames_since_attempt_ < rc.period_frames || history_.frames() + 1 < rc.min_frames)) return;
   // The submap: this frame's points, then the history's, in the frame of x̄.
   std::vector<DalmrPoint> stack = s.det.points;
   const std::vector<DalmrPoint> older = history_.stacked(s.predicted, 4 * rc.max_points);
@@ -36,7 +41,9 @@ void Localizer::reacquireIfDue(const Frame& f, Step& s, Estimate& e) {
   frames_since_attempt_ = 0;
   // E: the prior's uncertainty at the start; else growing with the time in doubt.
   const double in_doubt_s = std::max(0.0, f.stamp - doubt_since_stamp_);
-  const double extent = machine_.state() == TrackingState::Initializing
+  const SearchArea box = config_.dcsac.maxArea().scaled(config_.state.warm_start_search_scale);
+  const double extent = handover ? std::max(box.x_m, box.y_m)
+                        : machine_.state() == TrackingState::Initializing
                             ? rc.max_extent_m
                             : std::min(rc.max_extent_m, rc.initial_extent_m + rc.growth_m_per_s * in_doubt_s);
   const auto t = Clock::now();
@@ -49,7 +56,11 @@ void Localizer::reacquireIfDue(const Frame& f, Step& s, Estimate& e) {
   const Pose2 moved = s.predicted.compose(r.correction);
   moveTrack(moved.compose(s.predicted.inverse()));
   s.predicted = moved;
-  corrections_.clear();  // the Ψ window's corrections were made around the old track
+  if (handover) {
+    warm_frames_left_ = 0;  // the handover's drift is taken out: the self-tuned area again
+  } else {
+    corrections_.clear();  // the Ψ window's corrections were made around the old track
+  }
   e.reacquired = true;
 }
 

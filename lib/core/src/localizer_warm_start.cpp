@@ -48,20 +48,26 @@ bool Localizer::warmStart(const TrackSnapshot& s) {
   graph_.solve();
   // 2 the Ψ window (Eq. 9): the landmarks of the next frames get the track's spread at once
   for (const Pose2& c : s.corrections) corrections_.push(c, config_.covariance.window_frames);
-  // 3 the state. The track went blind for the handover (a lease and up to a snapshot
-  //   period of dead reckoning: ~1 m on the simulated odometry over 2 s, more than a
-  //   TRACKING search area absorbs), so a TRACKING track resumes DEGRADED: the full search
-  //   area and re-acquisition, TRACKING again after recover_after_frames good frames or an
-  //   accepted re-acquisition. DEGRADED and LOST resume as they were; INITIALIZING stays
-  //   (re-acquisition confirms the pose). The bad frames that lead there are applied to
-  //   the state machine (bounded by the state config).
+  // 3 the state: as it was. A TRACKING track stays TRACKING: the handover was blind for a
+  //   lease and up to a snapshot period, over which the odometry's bias moves by decimetres
+  //   (a Gauss-Markov bias of σ 2.5 m, τ 90 s: σ·√(2·2 s/90 s) ≈ 0.5 m in 2 s; a heading
+  //   bias turns the dead-reckoned ~20 m), more than nearest-neighbour association (τ) takes
+  //   but much less than a dash period: its first state.warm_start_frames re-acquire over
+  //   Φ · warm_start_search_scale (reacquireIfDue). DEGRADED's full Φ would hand DC-SAC the
+  //   aliases of a dashed road that the track had ruled out (4.3 m along on the fleet test's
+  //   car3). If the drift is larger still, the frames turn bad and the normal rules degrade
+  //   the track. DEGRADED and LOST resume as they were (the bad frames that lead there are
+  //   applied to the state machine, bounded by the state config); INITIALIZING stays
+  //   (re-acquisition confirms the pose).
   if (s.state != TrackingState::Initializing) {
     machine_.update(FrameQuality::Good, true, config_.reacquisition.enabled);
-    const std::size_t bad = s.state == TrackingState::Lost ? config_.state.lost_after_frames
-                                                           : config_.state.degrade_after_frames;
+    const std::size_t bad = s.state == TrackingState::Lost       ? config_.state.lost_after_frames
+                            : s.state == TrackingState::Degraded ? config_.state.degrade_after_frames
+                                                                 : 0;
     for (std::size_t k = 0; k < bad; ++k) machine_.update(FrameQuality::Bad, false, config_.reacquisition.enabled);
-    doubt_since_stamp_ = s.stamp;
+    if (s.state != TrackingState::Tracking) doubt_since_stamp_ = s.stamp;
   }
+  warm_frames_left_ = s.state == TrackingState::Tracking ? config_.state.warm_start_frames : 0;
   // 4 the last frame, as if this Localizer had used it
   has_last_ = true;
   last_stamp_ = s.stamp;

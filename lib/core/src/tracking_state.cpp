@@ -22,6 +22,9 @@ void validateStateConfig(const StateConfig& c) {
   require(c.recover_after_frames >= 1, "recover_after_frames must be >= 1");
   require(std::isfinite(c.lost_search_scale) && c.lost_search_scale >= 1.0,
           "lost_search_scale must be >= 1");
+  require(std::isfinite(c.warm_start_search_scale) && c.warm_start_search_scale > 0.0 &&
+              c.warm_start_search_scale <= 1.0,
+          "warm_start_search_scale must be in (0, 1]");
 }
 
 bool enoughAssociations(std::size_t associations, std::size_t detection_points,

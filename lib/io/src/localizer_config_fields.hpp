@@ -126,6 +126,8 @@ void visitLocalizerFields(core::LocalizerConfig& c, Visitor&& v) {
   v("state.lost_after_frames", c.state.lost_after_frames);
   v("state.recover_after_frames", c.state.recover_after_frames);
   v("state.lost_search_scale", c.state.lost_search_scale);
+  v("state.warm_start_frames", c.state.warm_start_frames);
+  v("state.warm_start_search_scale", c.state.warm_start_search_scale);
 
   v("input.max_points_per_polyline", c.input.max_points_per_polyline);
   v("input.max_points_per_frame", c.input.max_points_per_frame);

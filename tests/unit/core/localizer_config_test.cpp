@@ -112,6 +112,7 @@ const BrokenField kBroken[] = {
   {"state.lost_after_frames", [](LocalizerConfig& c) { c.state.lost_after_frames = 5; }},
   {"state.recover_after_frames", [](LocalizerConfig& c) { c.state.recover_after_frames = 0; }},
   {"state.lost_search_scale", [](LocalizerConfig& c) { c.state.lost_search_scale = 0.5; }},
+  {"state.warm_start_search_scale", [](LocalizerConfig& c) { c.state.warm_start_search_scale = 0.0; }},
   {"input.max_points_per_polyline", [](LocalizerConfig& c) { c.input.max_points_per_polyline = 1; }},
   {"input.max_points_per_frame", [](LocalizerConfig& c) { c.input.max_points_per_frame = 0; }},
   {"input.max_polylines_per_frame", [](LocalizerConfig& c) { c.input.max_polylines_per_frame = 0; }},

@@ -146,7 +146,8 @@ TEST(FleetShards, GainedVehicleWarmStartsFromTheOtherShardsSnapshot) {
   auto* cold = b.edge->vehicle("/car2");
   {
     std::lock_guard<std::mutex> lock(warm->mutex);
-    // Resumed DEGRADED (full search area) or already TRACKING: never INITIALIZING.
+    // Resumed as it was handed over (TRACKING or, on a bad frame since, DEGRADED): never
+    // INITIALIZING.
     EXPECT_NE(warm->statuses.front().state, core::TrackingState::Initializing) << warm->statuses.front().reason;
     EXPECT_EQ(warm->statuses.back().state, core::TrackingState::Tracking) << warm->statuses.back().reason;
     ASSERT_FALSE(warm->poses.empty());

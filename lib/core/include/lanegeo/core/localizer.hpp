@@ -28,7 +28,9 @@
 // straight road a small Φ_i is hit all the time without meaning anything); Bad when it
 // had detections but was not good; Neutral without detections.
 // Search area per state: INITIALIZING and DEGRADED Φ (the full area), LOST
-// Φ · lost_search_scale, TRACKING self-tuned (Eq. 8).
+// Φ · lost_search_scale, TRACKING self-tuned (Eq. 8); after a warm start, the first
+// state.warm_start_frames re-acquire over Φ · state.warm_start_search_scale (with
+// re-acquisition off: search at least that box).
 // Relocalisation: in an informative scene (never because of a widened search: a full-area
 // search on a straight road aliases along the road),
 // ΔT* exceeds jump_translation_m or jump_yaw_rad, and inliers ≥ min_inlier_ratio of the
@@ -130,6 +132,7 @@ class Localizer {
   double doubt_since_stamp_ = 0.0;       // stamp at which the state left TRACKING
   std::size_t frames_since_attempt_;      // frames since the last re-acquisition attempt
   std::string reacquisition_note_;        // the last attempt's outcome, for the reason
+  std::size_t warm_frames_left_ = 0;      // used frames that still search the warm-start area
 };
 
 }  // namespace lanegeo::core

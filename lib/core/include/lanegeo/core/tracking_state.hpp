@@ -40,6 +40,12 @@ struct StateConfig {
   std::size_t lost_after_frames = 30;    // consecutive bad frames -> LOST (Φ widened)
   std::size_t recover_after_frames = 3;  // consecutive good frames -> TRACKING
   double lost_search_scale = 2.0;        // Φ multiplier while LOST
+  // After a warm start (a track handed over from another Localizer, blind for the
+  // handover) the first this many used frames re-acquire over Φ · warm_start_search_scale
+  // (the larger of x and y: the odometry's drift over the gap, not a dash period along the
+  // road) until one is accepted; with re-acquisition off they search at least that box.
+  std::size_t warm_start_frames = 3;
+  double warm_start_search_scale = 0.4;  // of Φ, in (0, 1]
 };
 
 /// Throws std::invalid_argument naming the field ("state.min_inlier_ratio ...").

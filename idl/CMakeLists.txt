@@ -1,7 +1,8 @@
 # ROS 2-compatible message and service types (field layouts as ROS 2 Humble), generated at
-# build time by fastddsgen into the library lanegeo_msgs_idl. The same lanegeo_msgs types as a
-# ROS 2 package: ros2/lanegeo_msgs/ (not built here; for ROS 2 users). lanegeo_fleet: the
-# fleet shards' own keyed types (lanegeo/fleet/*), not ROS 2 messages.
+# build time by fastddsgen into the library lanegeo_msgs_idl (tf2_msgs/TFMessage for /tf).
+# The same lanegeo_msgs types as a ROS 2 package: ros2/lanegeo_msgs/ (not built here; for
+# ROS 2 users). lanegeo_fleet: the fleet shards' own keyed types (lanegeo/fleet/*), not ROS 2
+# messages.
 set(LANEGEO_IDL_FILES
   builtin_interfaces/msg/Time.idl
   std_msgs/msg/Header.idl
@@ -13,6 +14,9 @@ set(LANEGEO_IDL_FILES
   geometry_msgs/msg/PoseWithCovarianceStamped.idl
   geometry_msgs/msg/Twist.idl
   geometry_msgs/msg/TwistWithCovariance.idl
+  geometry_msgs/msg/Transform.idl
+  geometry_msgs/msg/TransformStamped.idl
+  tf2_msgs/msg/TFMessage.idl
   nav_msgs/msg/Odometry.idl
   diagnostic_msgs/msg/KeyValue.idl
   diagnostic_msgs/msg/DiagnosticStatus.idl

@@ -4,6 +4,7 @@ add_library(lanegeo_dds STATIC
   dds/src/participant.cpp
   dds/src/convert.cpp
   dds/src/topics.cpp
+  dds/src/ros_names.cpp
   dds/src/fleet_convert.cpp
 )
 target_include_directories(lanegeo_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/dds/include)

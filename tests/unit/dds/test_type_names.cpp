@@ -11,6 +11,7 @@
 #include "lanegeo_msgs/srv/LoadMapPubSubTypes.h"
 #include "nav_msgs/msg/OdometryPubSubTypes.h"
 #include "std_msgs/msg/HeaderPubSubTypes.h"
+#include "tf2_msgs/msg/TFMessagePubSubTypes.h"
 
 namespace {
 
@@ -28,6 +29,7 @@ TEST(TypeNames, AreTheRos2RmwFastrtpsNames) {
   EXPECT_EQ(typeName<geometry_msgs::msg::TwistWithCovariancePubSubType>(),
             "geometry_msgs::msg::dds_::TwistWithCovariance_");
   EXPECT_EQ(typeName<nav_msgs::msg::OdometryPubSubType>(), "nav_msgs::msg::dds_::Odometry_");
+  EXPECT_EQ(typeName<tf2_msgs::msg::TFMessagePubSubType>(), "tf2_msgs::msg::dds_::TFMessage_");
   EXPECT_EQ(typeName<diagnostic_msgs::msg::DiagnosticArrayPubSubType>(),
             "diagnostic_msgs::msg::dds_::DiagnosticArray_");
   EXPECT_EQ(typeName<lanegeo_msgs::msg::LaneMarkingArrayPubSubType>(),

@@ -11,6 +11,7 @@ add_library(lanegeo_core
   src/localizer.cpp
   src/localizer_steps.cpp
   src/localizer_warm_start.cpp
+  src/initial_pose.cpp
   src/tracking_state.cpp
   src/detection_history.cpp
   src/distance_field.cpp

@@ -44,6 +44,8 @@ void Localizer::reset() {
   doubt_since_stamp_ = 0.0;
   frames_since_attempt_ = config_.reacquisition.period_frames;  // first attempt at once
   reacquisition_note_.clear();
+  has_initial_ = false;
+  initial_placed_ = false;
 }
 
 Estimate Localizer::process(const Frame& frame) noexcept {
@@ -142,6 +144,7 @@ Localizer::Detections Localizer::prepareDetections(const Frame& f, Estimate& e) 
 SearchArea Localizer::searchArea(double s) const {
   const SearchArea phi = config_.dcsac.maxArea();
   const TrackingState state = machine_.state();
+  if (has_initial_ && state == TrackingState::Initializing) return initial_area_;  // a given start
   if (state == TrackingState::Lost) return phi.scaled(config_.state.lost_search_scale);
   if (state == TrackingState::Degraded || state == TrackingState::Initializing ||
       !config_.self_tuning.enabled)
@@ -156,7 +159,9 @@ void Localizer::processFrame(const Frame& f, Estimate& e) {
   Step s;
   s.stamp = f.stamp;
   // 1 predict: x̄_i = x_{i-1} ⊕ Δx̂_{i-1,i}; the first frame starts from its prior.
+  //   A given start (reinitialise): its pose, moved by the odometry since its instant.
   s.predicted = has_last_ ? last_estimate_.compose(last_prior_.between(f.prior)) : f.prior;
+  if (has_initial_ && !initial_placed_) s.predicted = initial_.pose.compose(initial_.odometry.between(f.prior));
   // 2 DA-LMR of the detections (Eq. 6) and pseudo-entropy (Eq. 7)
   s.det = prepareDetections(f, e);
   e.counts.detection_points = s.det.points.size();
@@ -199,6 +204,12 @@ void Localizer::report(const Step& s, Estimate& e) {
     reason += "; " + reacquisition_note_;
   if (after != TrackingState::Tracking) reason += "; " + machine_.describe();
   if (before != after) reason += std::string("; state ") + toString(before) + " -> " + toString(after);
+  if (e.reinitialised)
+    reason += "; re-initialised around the given pose (search ±" + std::to_string(initial_area_.x_m) + " m, ±" +
+              std::to_string(initial_area_.y_m) + " m, ±" + std::to_string(initial_area_.yaw_rad) + " rad)";
+  else if (has_initial_ && after == TrackingState::Initializing)
+    reason += "; started from a given pose";
+  if (after != TrackingState::Initializing) has_initial_ = false;  // the normal rules from here
   e.reason = reason;
 }
 

@@ -36,11 +36,16 @@ void Localizer::reacquireIfDue(const Frame& f, Step& s, Estimate& e) {
   frames_since_attempt_ = 0;
   // E: the prior's uncertainty at the start; else growing with the time in doubt.
   const double in_doubt_s = std::max(0.0, f.stamp - doubt_since_stamp_);
-  const double extent = machine_.state() == TrackingState::Initializing
-                            ? rc.max_extent_m
-                            : std::min(rc.max_extent_m, rc.initial_extent_m + rc.growth_m_per_s * in_doubt_s);
+  double extent = machine_.state() == TrackingState::Initializing
+                      ? rc.max_extent_m
+                      : std::min(rc.max_extent_m, rc.initial_extent_m + rc.growth_m_per_s * in_doubt_s);
+  ReacquisitionConfig scan = rc;
+  if (has_initial_ && machine_.state() == TrackingState::Initializing) {  // a given start: its area
+    extent = std::max(initial_area_.x_m, initial_area_.y_m);
+    scan.yaw_extent_rad = initial_area_.yaw_rad;
+  }
   const auto t = Clock::now();
-  const ReacquisitionResult r = reacquire(stack, *map_, s.predicted, extent, rc, field_);
+  const ReacquisitionResult r = reacquire(stack, *map_, s.predicted, extent, scan, field_);
   e.timings.reacquisition_ms = msSince(t);
   e.counts.reacquisition_hypotheses = r.hypotheses;
   reacquisition_note_ = "re-acquisition over " + std::to_string(r.points) + " points, ±" +
@@ -186,6 +191,11 @@ void Localizer::solveWindow(const Frame& f, Step& s, Estimate& e) {
   const auto t = Clock::now();
   e.predict_only = s.landmarks.empty();
   graph_.addFrame(f.stamp, f.prior, s.initial, std::move(s.landmarks));
+  if (has_initial_ && !initial_placed_) {  // a given start: the gauge at its pose and covariance
+    graph_.setGaugePrior(s.predicted, initial_.covariance);
+    initial_placed_ = true;
+    e.reinitialised = true;
+  }
   const GraphSolveSummary gs = graph_.solve();
   e.solver_iterations = gs.iterations;
   e.pose = graph_.newestPose();

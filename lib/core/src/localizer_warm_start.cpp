@@ -1,5 +1,6 @@
 // Localizer::snapshot and Localizer::warmStart: a track handed from one Localizer to
-// another (the fleet's shards), see track_snapshot.hpp.
+// another (the fleet's shards), see track_snapshot.hpp; Localizer::reinitialise: a track
+// started from a given pose (initial_pose.hpp).
 #include <cmath>
 
 #include "lanegeo/core/localizer.hpp"
@@ -67,6 +68,16 @@ bool Localizer::warmStart(const TrackSnapshot& s) {
   last_stamp_ = s.stamp;
   last_prior_ = s.odometry;
   last_estimate_ = graph_.newestPose();
+  return true;
+}
+
+bool Localizer::reinitialise(const InitialPose& initial, const InitialPoseSearch& search) {
+  validateInitialPoseSearch(search);
+  if (!initialPoseProblem(initial).empty()) return false;
+  reset();  // INITIALIZING, empty window and history
+  has_initial_ = true;
+  initial_ = initial;
+  initial_area_ = initialPoseSearchArea(initial, search);
   return true;
 }
 

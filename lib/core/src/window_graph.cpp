@@ -274,6 +274,15 @@ void WindowGraph::updateCovariance() {
   if (c.allFinite()) newest_covariance_ = 0.5 * (c + c.transpose());
 }
 
+void WindowGraph::setGaugePrior(const Pose2& mean, const Eigen::Matrix3d& covariance) {
+  if (frames_.size() != 1) return;
+  const double theta = frames_[0].x.z() + normalizeAngle(mean.yaw - frames_[0].x.z());
+  prior_mean_ = Eigen::Vector3d(mean.x, mean.y, theta);
+  const Eigen::Matrix3d c = 0.5 * (covariance + covariance.transpose());
+  const Eigen::LLT<Eigen::Matrix3d> llt(c);
+  if (c.allFinite() && llt.info() == Eigen::Success) prior_info_ = llt.solve(Eigen::Matrix3d::Identity());
+}
+
 void WindowGraph::applyCorrection(const Pose2& correction) {
   for (Frame& f : frames_) {
     const Pose2 moved = correction.compose(fromVector(f.x));

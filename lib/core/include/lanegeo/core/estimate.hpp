@@ -63,6 +63,7 @@ struct Estimate {
   bool predict_only = false;          // pose from odometry only (no landmarks this frame)
   bool relocalized = false;           // the window was moved by a confident DC-SAC jump
   bool reacquired = false;            // the window was moved by an accepted re-acquisition
+  bool reinitialised = false;         // first frame of a track started by Localizer::reinitialise
   TrackingState state = TrackingState::Initializing;
   FrameStatus status = FrameStatus::Ok;
   std::string reason;                 // human-readable status / state explanation

@@ -46,6 +46,7 @@
 #include "lanegeo/core/detection_history.hpp"
 #include "lanegeo/core/distance_field.hpp"
 #include "lanegeo/core/estimate.hpp"
+#include "lanegeo/core/initial_pose.hpp"
 #include "lanegeo/core/lane_map.hpp"
 #include "lanegeo/core/local_map.hpp"
 #include "lanegeo/core/localizer_config.hpp"
@@ -79,6 +80,14 @@ class Localizer {
   /// states as they were. Returns false (the Localizer stays reset) when the snapshot is
   /// not usable (trackSnapshotProblem).
   bool warmStart(const TrackSnapshot& snapshot);
+  /// Resets, then starts the track around a given pose (ROS 2 `initialpose`): the next
+  /// frame is predicted at initial.pose moved by the odometry since initial.odometry, the
+  /// window's gauge prior is that pose with its covariance, and while the state is
+  /// INITIALIZING (as after any reset) DC-SAC and re-acquisition search the area of the
+  /// covariance (initialPoseSearchArea) instead of the full Φ; then the normal rules. The
+  /// first frame's Estimate has `reinitialised` set. Returns false (nothing changes) when
+  /// the pose is unusable (initialPoseProblem). Defined in localizer_warm_start.cpp.
+  bool reinitialise(const InitialPose& initial, const InitialPoseSearch& search = {});
 
   const LocalizerConfig& config() const { return config_; }
   TrackingState state() const { return machine_.state(); }
@@ -130,6 +139,12 @@ class Localizer {
   double doubt_since_stamp_ = 0.0;       // stamp at which the state left TRACKING
   std::size_t frames_since_attempt_;      // frames since the last re-acquisition attempt
   std::string reacquisition_note_;        // the last attempt's outcome, for the reason
+  // A given start (reinitialise): its pose until the first frame used, its search area
+  // while INITIALIZING.
+  bool has_initial_ = false;
+  bool initial_placed_ = false;  // the first frame after reinitialise was used
+  InitialPose initial_;
+  SearchArea initial_area_;
 };
 
 }  // namespace lanegeo::core

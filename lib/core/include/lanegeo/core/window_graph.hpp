@@ -116,6 +116,11 @@ class WindowGraph {
   /// composition) and drops the landmarks of the frames already in the window (their
   /// associations were made at the old poses). Used for relocalisation.
   void applyCorrection(const Pose2& correction);
+  /// The gauge prior at `mean` with `covariance` (x, y, θ; world) instead of the first
+  /// frame's odometry pose with initial_sigma_*: a track started from a given pose
+  /// (Localizer::reinitialise). Only while the window holds one frame (else ignored); a
+  /// covariance that is not positive definite keeps the initial_sigma_* information.
+  void setGaugePrior(const Pose2& mean, const Eigen::Matrix3d& covariance);
   void clear();
 
  private:

@@ -19,6 +19,7 @@ lanegeo_target_warnings(lanegeo_dds)
 # load_map server, diagnostics) around the Localizer, and its DDS node.
 add_library(lanegeo_service STATIC
   src/service_config.cpp
+  src/topic_names.cpp
   src/odometry_buffer.cpp
   src/frame_queue.cpp
   src/map_store.cpp

@@ -14,6 +14,7 @@
 #include "lanegeo_msgs/msg/LocalizationStatusPubSubTypes.h"
 #include "lanegeo_msgs/srv/LoadMapPubSubTypes.h"
 #include "nav_msgs/msg/OdometryPubSubTypes.h"
+#include "tf2_msgs/msg/TFMessagePubSubTypes.h"
 #include "report_msgs.hpp"
 #include "shard_channel.hpp"
 
@@ -27,15 +28,17 @@ namespace rtps = eprosima::fastrtps::rtps;
 /// Reports remote lane_markings writers of the LaneMarkingArray type.
 class DiscoveryListener : public fdds::DomainParticipantListener {
  public:
-  explicit DiscoveryListener(std::function<void(const std::string&)> seen) : seen_(std::move(seen)) {}
+  DiscoveryListener(const ServiceConfig& config, std::function<void(const std::string&)> seen)
+      : config_(config), seen_(std::move(seen)) {}
   void on_publisher_discovery(fdds::DomainParticipant*, rtps::WriterDiscoveryInfo&& info) override {
     if (info.status != rtps::WriterDiscoveryInfo::DISCOVERED_WRITER) return;
     if (std::string(info.info.typeName().c_str()) != type_name_) return;
-    const std::string ns = vehicleNamespaceOf(info.info.topicName().c_str());
+    const std::string ns = vehicleNamespaceOf(info.info.topicName().c_str(), config_);
     if (!ns.empty() && seen_) seen_(ns);
   }
 
  private:
+  const ServiceConfig& config_;
   std::function<void(const std::string&)> seen_;
   const std::string type_name_ = lanegeo_msgs::msg::LaneMarkingArrayPubSubType().getName();
 };
@@ -46,9 +49,10 @@ class VehicleNode : public SessionOutput {
   VehicleNode(dds::Participant& p, std::mutex& mutex, const ServiceConfig& config, const std::string& ns,
               VehicleCallbacks cb)
       : p_(p), mutex_(mutex), frame_id_(config.frame_id) {
+    using PoseType = geometry_msgs::msg::PoseWithCovarianceStampedPubSubType;
     const auto input = config.reliable_inputs ? dds::Reliability::Reliable : dds::Reliability::BestEffort;
-    topics_ = {dds::topicName(ns, dds::names::kPose), dds::topicName(ns, dds::names::kStatus),
-               dds::topicName(ns, dds::names::kOdometry), dds::topicName(ns, dds::names::kLaneMarkings)};
+    const TopicNames t = resolveTopics(config, ns);
+    topics_ = {t.pose, t.status, t.odometry, t.lane_markings, t.initialpose};
     odometry_listener_ = makeListener<nav_msgs::msg::Odometry>(
         [f = cb.on_odometry](const nav_msgs::msg::Odometry& m, const fdds::SampleInfo&) {
           f(dds::fromOdometryMsg(m));
@@ -57,20 +61,31 @@ class VehicleNode : public SessionOutput {
         [f = cb.on_detections](const lanegeo_msgs::msg::LaneMarkingArray& m, const fdds::SampleInfo&) {
           f(dds::fromMsg(m));
         });
+    initial_pose_listener_ = makeListener<geometry_msgs::msg::PoseWithCovarianceStamped>(
+        [f = cb.on_initial_pose](const geometry_msgs::msg::PoseWithCovarianceStamped& m, const fdds::SampleInfo&) {
+          if (f) f(fromInitialPoseMsg(m));
+        });
     std::lock_guard<std::mutex> lock(mutex_);
-    pose_writer_ = &p.createWriter(p.topic<geometry_msgs::msg::PoseWithCovarianceStampedPubSubType>(topics_[0]),
-                                   dds::poseWriterQos());
-    status_writer_ = &p.createWriter(p.topic<lanegeo_msgs::msg::LocalizationStatusPubSubType>(topics_[1]),
+    pose_writer_ = &p.createWriter(p.topic<PoseType>(t.pose), dds::poseWriterQos());
+    status_writer_ = &p.createWriter(p.topic<lanegeo_msgs::msg::LocalizationStatusPubSubType>(t.status),
                                      dds::statusWriterQos());
-    odometry_reader_ = &p.createReader(p.topic<nav_msgs::msg::OdometryPubSubType>(topics_[2]),
+    if (config.frames.publish != TfPublish::Off) {
+      topics_.push_back(t.tf);
+      tf_writer_ = &p.createWriter(p.topic<tf2_msgs::msg::TFMessagePubSubType>(t.tf), dds::tfWriterQos());
+    }
+    odometry_reader_ = &p.createReader(p.topic<nav_msgs::msg::OdometryPubSubType>(t.odometry),
                                        dds::odometryReaderQos(input), odometry_listener_.get());
-    markings_reader_ = &p.createReader(p.topic<lanegeo_msgs::msg::LaneMarkingArrayPubSubType>(topics_[3]),
+    markings_reader_ = &p.createReader(p.topic<lanegeo_msgs::msg::LaneMarkingArrayPubSubType>(t.lane_markings),
                                        dds::laneMarkingsReaderQos(input), markings_listener_.get());
+    initial_pose_reader_ = &p.createReader(p.topic<PoseType>(t.initialpose), dds::initialPoseReaderQos(),
+                                           initial_pose_listener_.get());
   }
   ~VehicleNode() override {
     std::lock_guard<std::mutex> lock(mutex_);
+    p_.deleteReader(*initial_pose_reader_);
     p_.deleteReader(*markings_reader_);
     p_.deleteReader(*odometry_reader_);
+    if (tf_writer_ != nullptr) p_.deleteWriter(*tf_writer_);
     p_.deleteWriter(*status_writer_);
     p_.deleteWriter(*pose_writer_);
     for (const auto& t : topics_) p_.deleteTopic(t);
@@ -83,23 +98,31 @@ class VehicleNode : public SessionOutput {
     auto msg = toStatusMsg(s);
     status_writer_->write(&msg);
   }
+  void publishTransform(const TransformReport& t) override {
+    if (tf_writer_ == nullptr) return;
+    auto msg = dds::toTfMsg(t.stamp, t.parent, t.child, t.transform);
+    tf_writer_->write(&msg);
+  }
 
  private:
   dds::Participant& p_;
   std::mutex& mutex_;
   std::string frame_id_;
   std::vector<std::string> topics_;
-  std::unique_ptr<fdds::DataReaderListener> odometry_listener_, markings_listener_;
+  std::unique_ptr<fdds::DataReaderListener> odometry_listener_, markings_listener_, initial_pose_listener_;
   fdds::DataWriter* pose_writer_ = nullptr;
   fdds::DataWriter* status_writer_ = nullptr;
+  fdds::DataWriter* tf_writer_ = nullptr;
   fdds::DataReader* odometry_reader_ = nullptr;
   fdds::DataReader* markings_reader_ = nullptr;
+  fdds::DataReader* initial_pose_reader_ = nullptr;
 };
 
 class FleetNode : public FleetEdge {
  public:
   FleetNode(const ServiceConfig& config, FleetCallbacks cb)
-      : config_(config), discovery_(std::move(cb.on_vehicle_seen)) {
+      : config_(config), discovery_(config_, std::move(cb.on_vehicle_seen)) {
+    checkFleetTopics(config);
     const std::string ns = dds::normaliseNamespace(config.ns);
     dds::ParticipantOptions options;
     options.profile_file = config.dds_profile;
@@ -108,20 +131,18 @@ class FleetNode : public FleetEdge {
     participant_ = std::make_unique<dds::Participant>(options, &discovery_, fdds::StatusMask::none());
     auto& p = *participant_;
     shards_ = std::make_unique<ShardChannel>(p, mutex_, config, cb);
+    const TopicNames t = resolveTopics(config, ns);
     std::lock_guard<std::mutex> lock(mutex_);
-    diagnostics_writer_ = &p.createWriter(
-        p.topic<diagnostic_msgs::msg::DiagnosticArrayPubSubType>(dds::topicName(ns, dds::names::kDiagnostics)),
-        dds::diagnosticsWriterQos());
-    reply_writer_ = &p.createWriter(
-        p.topic<lanegeo_msgs::srv::LoadMap_ResponsePubSubType>(dds::replyTopicName(ns, dds::names::kLoadMap)),
-        dds::serviceWriterQos(), &reply_listener_);
+    diagnostics_writer_ = &p.createWriter(p.topic<diagnostic_msgs::msg::DiagnosticArrayPubSubType>(t.diagnostics),
+                                          dds::diagnosticsWriterQos());
+    reply_writer_ = &p.createWriter(p.topic<lanegeo_msgs::srv::LoadMap_ResponsePubSubType>(t.load_map_reply),
+                                    dds::serviceWriterQos(), &reply_listener_);
     request_listener_ = makeListener<lanegeo_msgs::srv::LoadMap_Request>(
         [f = cb.on_map_request](const lanegeo_msgs::srv::LoadMap_Request& m, const fdds::SampleInfo& info) {
         f(fromRequestMsg(m), replyAddressOf(info));
         });
-    p.createReader(
-        p.topic<lanegeo_msgs::srv::LoadMap_RequestPubSubType>(dds::requestTopicName(ns, dds::names::kLoadMap)),
-        dds::serviceReaderQos(), request_listener_.get());
+    p.createReader(p.topic<lanegeo_msgs::srv::LoadMap_RequestPubSubType>(t.load_map_request),
+                   dds::serviceReaderQos(), request_listener_.get());
   }
   ~FleetNode() override { participant_.reset(); }
 
@@ -156,20 +177,6 @@ class FleetNode : public FleetEdge {
 };
 
 }  // namespace
-
-std::string vehicleNamespaceOf(const std::string& topic_name) {
-  const std::string prefix = "rt/";
-  const std::string suffix = std::string("/") + dds::names::kLaneMarkings;
-  if (topic_name.size() <= prefix.size() + suffix.size()) return "";
-  if (topic_name.compare(0, prefix.size(), prefix) != 0) return "";
-  if (topic_name.compare(topic_name.size() - suffix.size(), suffix.size(), suffix) != 0) return "";
-  try {
-    return dds::normaliseNamespace(
-        topic_name.substr(prefix.size(), topic_name.size() - prefix.size() - suffix.size()));
-  } catch (const std::invalid_argument&) {
-    return "";
-  }
-}
 
 std::unique_ptr<FleetEdge> makeDdsFleetEdge(const ServiceConfig& config, FleetCallbacks callbacks) {
   return std::make_unique<FleetNode>(config, std::move(callbacks));

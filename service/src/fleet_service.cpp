@@ -144,6 +144,7 @@ void FleetService::admit(const std::string& ns) {
   }
   VehicleCallbacks cb;
   cb.on_odometry = [raw](const core::StampedPose& p) { raw->session->onOdometry(p); };
+  cb.on_initial_pose = [raw](const InitialPoseRequest& r) { raw->session->onInitialPose(r); };
   cb.on_detections = [this, raw, ns](core::DetectionFrame&& f) {
     if (scheduler_.push(ns, raw->session->receive(std::move(f)))) {
       raw->session->stats().drop(DropReason::QueueOverflow);

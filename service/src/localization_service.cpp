@@ -20,6 +20,7 @@ LocalizationService::LocalizationService(ServiceConfig config, const EdgeFactory
   cb.on_odometry = [this](const core::StampedPose& p) { session_->onOdometry(p); };
   cb.on_detections = [this](core::DetectionFrame&& f) { onDetections(std::move(f)); };
   cb.on_map_request = [this](const MapRequest& r, const RequestId& id) { requests_.push(r, id); };
+  cb.on_initial_pose = [this](const InitialPoseRequest& r) { session_->onInitialPose(r); };
   edge_ = make_edge ? make_edge(config_, std::move(cb)) : makeDdsEdge(config_, std::move(cb));
 }
 

@@ -1,11 +1,12 @@
 // lanegeo-service: the long-running localization participant.
 //   lanegeo-service --config config/lanegeo.yaml [--namespace NS] [--domain N] [--dds-profile FILE]
-//                   [--fleet] [--workers N]
+//                   [--fleet] [--workers N] [--remap FROM:=TO ...]
 // Exit codes: 0 clean shutdown (SIGINT/SIGTERM), 2 bad command line or configuration,
 // 1 start-up failure (DDS, start-up map).
 #include <CLI/CLI.hpp>
 #include <csignal>
 #include <iostream>
+#include <sstream>
 #include <pthread.h>
 
 #include "lanegeo/dds/participant.hpp"
@@ -13,6 +14,7 @@
 #include "lanegeo/io/io_error.hpp"
 #include "lanegeo/service/fleet_service.hpp"
 #include "lanegeo/service/localization_service.hpp"
+#include "lanegeo/service/topic_names.hpp"
 
 namespace {
 
@@ -68,12 +70,16 @@ int main(int argc, char** argv) {
   long domain = -1;
   bool fleet = false;
   std::size_t workers = 0;
+  std::vector<std::string> remaps;
   app.add_option("--config", config_path, "service configuration (YAML)")->required();
   app.add_option("--namespace", ns, "ROS 2 namespace (overrides service.namespace)");
   app.add_option("--domain", domain, "DDS domain id (overrides service.domain_id)")->check(CLI::Range(0, 232));
   app.add_option("--dds-profile", profile, "Fast DDS XML profile (overrides service.dds_profile)");
   app.add_flag("--fleet", fleet, "serve every vehicle discovered (service.fleet.enabled)");
   app.add_option("--workers", workers, "fleet: worker threads (overrides service.workers; 0 = cores)");
+  app.add_option("--remap,-r", remaps,
+                 "ROS 2 remap rule FROM:=TO (as --ros-args -r; also NODE:FROM:=TO, __ns:=NS, __node:=NAME); "
+                 "repeatable, the first match wins");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -84,10 +90,19 @@ int main(int argc, char** argv) {
   try {
     config = lanegeo::service::loadServiceConfig(config_path);
     if (app.count("--namespace") > 0) config.ns = ns;
+    for (const auto& text : remaps) {
+      const auto rule = lanegeo::dds::parseRemapRule(text);
+      if (!rule.node.empty() && rule.node != config.node_name) continue;  // another node's
+      if (rule.from == "__ns") config.ns = rule.to;
+      else if (rule.from == "__node") config.node_name = rule.to;
+      else config.remaps.push_back(rule);
+    }
     config.ns = lanegeo::dds::normaliseNamespace(config.ns);
+    lanegeo::service::resolveTopics(config, config.ns);  // every name resolves, or exit 2
+    if (fleet) config.fleet.enabled = true;
+    if (config.fleet.enabled) lanegeo::service::checkFleetTopics(config);
     if (domain >= 0) config.domain_id = static_cast<std::uint32_t>(domain);
     if (!profile.empty()) config.dds_profile = profile;
-    if (fleet) config.fleet.enabled = true;
     if (app.count("--workers") > 0) config.workers = workers;
   } catch (const std::exception& e) {
     std::cerr << "lanegeo-service: configuration error: " << e.what() << "\n";
@@ -101,6 +116,8 @@ int main(int argc, char** argv) {
     std::cerr << "lanegeo-service: running (domain " << config.domain_id << ", namespace '"
               << config.ns << "', profile " << service.profilePath() << ")\n"
               << "lanegeo-service: map: " << service.mapSummary() << "\n";
+    std::istringstream topics(lanegeo::service::describeTopics(config, config.ns));
+    for (std::string line; std::getline(topics, line);) std::cerr << "lanegeo-service: topic " << line << "\n";
     waitForShutdown(signals);
     service.stop();
     const auto& s = service.stats();

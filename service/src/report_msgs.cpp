@@ -112,4 +112,13 @@ bool writeReply(eprosima::fastdds::dds::DataWriter& writer, ReplyMatchListener& 
   return matched;
 }
 
+InitialPoseRequest fromInitialPoseMsg(const geometry_msgs::msg::PoseWithCovarianceStamped& m) {
+  InitialPoseRequest r;
+  const core::StampedPose p = dds::fromPoseMsg(m, &r.covariance);
+  r.stamp = p.stamp;
+  r.pose = p.pose;
+  r.frame_id = m.header().frame_id();
+  return r;
+}
+
 }  // namespace lanegeo::service

@@ -8,6 +8,7 @@
 
 #include "dds_listeners.hpp"
 #include "diagnostic_msgs/msg/DiagnosticArray.h"
+#include "geometry_msgs/msg/PoseWithCovarianceStamped.h"
 #include "lanegeo/service/service_edge.hpp"
 #include "lanegeo_msgs/msg/LocalizationStatus.h"
 #include "lanegeo_msgs/srv/LoadMap.h"
@@ -25,6 +26,8 @@ eprosima::fastrtps::rtps::SampleIdentity toSampleIdentity(const RequestId& id);
 /// sequence number}.
 RequestId replyAddressOf(const eprosima::fastdds::dds::SampleInfo& info);
 MapRequest fromRequestMsg(const lanegeo_msgs::srv::LoadMap_Request& msg);
+/// An initialpose sample: stamp, frame_id, planar pose and its (x, y, yaw) covariance.
+InitialPoseRequest fromInitialPoseMsg(const geometry_msgs::msg::PoseWithCovarianceStamped& msg);
 /// Waits (at most `wait`) until the client's reply reader is matched, then writes the
 /// reply to it. Returns false when it never matched (the reply is still written).
 bool writeReply(eprosima::fastdds::dds::DataWriter& writer, ReplyMatchListener& matches,

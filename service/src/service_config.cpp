@@ -4,6 +4,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <functional>
@@ -22,7 +23,9 @@ namespace {
 namespace fs = std::filesystem;
 using io::IoError;
 
-std::size_t lineOf(const YAML::Node& n) { return static_cast<std::size_t>(n.Mark().line) + 1; }
+std::size_t lineOf(const YAML::Node& n) {
+  return n ? static_cast<std::size_t>(std::max(n.Mark().line, 0)) + 1 : 0;
+}
 
 /// Reads the keys of one map section; every key must be handled, or it is an error.
 class Section {
@@ -48,6 +51,8 @@ class Section {
       if (const std::string why = check(out); !why.empty()) fail(v, key, why);
     }
   }
+  bool has(const std::string& key) const { return node_ && node_.IsMap() && node_[key]; }
+  const YAML::Node& node() const { return node_; }
   Section sub(const std::string& key) {
     seen_.emplace(key, true);
     return Section(node_ && node_.IsMap() ? node_[key] : YAML::Node(), name_ + "." + key, file_);
@@ -83,6 +88,64 @@ std::string namespaceProblem(const std::string& ns) {
   return "";
 }
 
+std::string frameIdProblem(const std::string& f) {
+  if (f.empty()) return "must not be empty";
+  if (f.front() == '/') return "must not start with '/' (tf2 frame ids do not)";
+  return "";
+}
+
+std::string topicProblem(const std::string& name) {
+  const std::string why = dds::topicNameProblem(name);
+  return why.empty() ? "" : "topic name " + why;
+}
+
+/// service.node_name, service.frames, service.topics, service.initial_pose.
+void readRosInterface(Section& s, ServiceConfig& c) {
+  s.get<std::string>("node_name", c.node_name, dds::nodeNameProblem);
+  Section f = s.sub("frames");
+  const bool frame_id_given = s.has("frame_id"), map_given = f.has("map");
+  f.get<std::string>("map", c.frames.map, frameIdProblem);
+  f.get<std::string>("odom", c.frames.odom, frameIdProblem);
+  f.get<std::string>("base_link", c.frames.base_link, frameIdProblem);
+  std::string publish = "map_to_odom";
+  f.get<std::string>("publish", publish, [](const std::string& p) {
+    return p == "map_to_odom" || p == "map_to_base_link" || p == "off"
+               ? "" : "expected map_to_odom, map_to_base_link or off";
+  });
+  c.frames.publish = publish == "off" ? TfPublish::Off
+                     : publish == "map_to_base_link" ? TfPublish::MapToBaseLink : TfPublish::MapToOdom;
+  if (c.frames.map == c.frames.odom || c.frames.map == c.frames.base_link || c.frames.odom == c.frames.base_link)
+    f.fail(f.node(), "", "map, odom and base_link must be three different frames");
+  // The poses' frame_id is the map frame: one of the two keys sets both.
+  if (frame_id_given && map_given && c.frame_id != c.frames.map)
+    f.fail(f.node(), "map", "differs from service.frame_id ('" + c.frame_id + "'); give one of them");
+  if (map_given) c.frame_id = c.frames.map;
+  else c.frames.map = c.frame_id;
+  f.finish();
+  Section t = s.sub("topics");
+  TopicsConfig& n = c.topics;
+  for (auto& [key, value] : std::vector<std::pair<const char*, std::string*>>{
+           {"odometry", &n.odometry}, {"lane_markings", &n.lane_markings},
+           {"georeferenced_pose", &n.georeferenced_pose}, {"status", &n.status},
+           {"diagnostics", &n.diagnostics}, {"load_map", &n.load_map}, {"initialpose", &n.initialpose}})
+    t.get<std::string>(key, *value, topicProblem);
+  t.get<std::string>("tf", n.tf, [](const std::string& v) { return v.empty() ? "" : topicProblem(v); });
+  t.finish();
+  Section i = s.sub("initial_pose");
+  core::InitialPoseSearch& ip = c.initial_pose;
+  i.get<double>("search_sigmas", ip.sigmas, positive);
+  i.get<double>("min_search_m", ip.min_translation_m, nonNegative);
+  i.get<double>("max_search_m", ip.max_translation_m, nonNegative);
+  i.get<double>("min_search_yaw_rad", ip.min_yaw_rad, nonNegative);
+  i.get<double>("max_search_yaw_rad", ip.max_yaw_rad, nonNegative);
+  try {
+    core::validateInitialPoseSearch(ip);
+  } catch (const std::invalid_argument& e) {
+    i.fail(i.node(), "", e.what());
+  }
+  i.finish();
+}
+
 std::string resolve(const fs::path& base, const std::string& p) {
   if (p.empty()) return p;
   const fs::path path(p);
@@ -94,8 +157,8 @@ void readService(Section s, ServiceConfig& c) {
   s.get<std::uint32_t>("domain_id", c.domain_id,
                        [](const std::uint32_t& d) { return d <= 232 ? "" : "must be 0..232"; });
   s.get<std::string>("dds_profile", c.dds_profile);
-  s.get<std::string>("frame_id", c.frame_id,
-                     [](const std::string& f) { return f.empty() ? "must not be empty" : ""; });
+  s.get<std::string>("frame_id", c.frame_id, frameIdProblem);
+  readRosInterface(s, c);
   std::string reliability = c.reliable_inputs ? "reliable" : "best_effort";
   s.get<std::string>("input_reliability", reliability, [](const std::string& r) {
     return r == "reliable" || r == "best_effort" ? "" : "expected best_effort or reliable";

@@ -9,6 +9,8 @@
 #include "lanegeo_msgs/msg/LocalizationStatusPubSubTypes.h"
 #include "lanegeo_msgs/srv/LoadMapPubSubTypes.h"
 #include "nav_msgs/msg/OdometryPubSubTypes.h"
+#include "tf2_msgs/msg/TFMessagePubSubTypes.h"
+#include "lanegeo/service/topic_names.hpp"
 #include "dds_listeners.hpp"
 #include "report_msgs.hpp"
 
@@ -20,14 +22,18 @@ namespace fdds = eprosima::fastdds::dds;
 
 }  // namespace
 
+
+
 struct ServiceNode::Impl {
   std::unique_ptr<dds::Participant> participant;
-  std::unique_ptr<fdds::DataReaderListener> odometry_listener, markings_listener, request_listener;
+  std::unique_ptr<fdds::DataReaderListener> odometry_listener, markings_listener, request_listener,
+      initial_pose_listener;
   ReplyMatchListener reply_listener;
   fdds::DataWriter* pose_writer = nullptr;
   fdds::DataWriter* status_writer = nullptr;
   fdds::DataWriter* diagnostics_writer = nullptr;
   fdds::DataWriter* reply_writer = nullptr;
+  fdds::DataWriter* tf_writer = nullptr;  // null: frames.publish off
   std::string frame_id;
 };
 
@@ -42,19 +48,18 @@ ServiceNode::ServiceNode(const ServiceConfig& config, EdgeCallbacks cb) : impl_(
   auto& p = *impl_->participant;
   const auto input = config.reliable_inputs ? dds::Reliability::Reliable : dds::Reliability::BestEffort;
 
+  const TopicNames t = resolveTopics(config, ns);
   // Writers first: a client that discovers the readers finds the outputs too.
-  impl_->pose_writer = &p.createWriter(
-      p.topic<geometry_msgs::msg::PoseWithCovarianceStampedPubSubType>(dds::topicName(ns, dds::names::kPose)),
-      dds::poseWriterQos());
-  impl_->status_writer = &p.createWriter(
-      p.topic<lanegeo_msgs::msg::LocalizationStatusPubSubType>(dds::topicName(ns, dds::names::kStatus)),
-      dds::statusWriterQos());
+  impl_->pose_writer = &p.createWriter(p.topic<geometry_msgs::msg::PoseWithCovarianceStampedPubSubType>(t.pose),
+                                       dds::poseWriterQos());
+  impl_->status_writer =
+      &p.createWriter(p.topic<lanegeo_msgs::msg::LocalizationStatusPubSubType>(t.status), dds::statusWriterQos());
   impl_->diagnostics_writer = &p.createWriter(
-      p.topic<diagnostic_msgs::msg::DiagnosticArrayPubSubType>(dds::topicName(ns, dds::names::kDiagnostics)),
-      dds::diagnosticsWriterQos());
-  impl_->reply_writer = &p.createWriter(
-      p.topic<lanegeo_msgs::srv::LoadMap_ResponsePubSubType>(dds::replyTopicName(ns, dds::names::kLoadMap)),
-      dds::serviceWriterQos(), &impl_->reply_listener);
+      p.topic<diagnostic_msgs::msg::DiagnosticArrayPubSubType>(t.diagnostics), dds::diagnosticsWriterQos());
+  impl_->reply_writer = &p.createWriter(p.topic<lanegeo_msgs::srv::LoadMap_ResponsePubSubType>(t.load_map_reply),
+                                        dds::serviceWriterQos(), &impl_->reply_listener);
+  if (config.frames.publish != TfPublish::Off)
+    impl_->tf_writer = &p.createWriter(p.topic<tf2_msgs::msg::TFMessagePubSubType>(t.tf), dds::tfWriterQos());
 
   impl_->odometry_listener = makeListener<nav_msgs::msg::Odometry>(
       [f = cb.on_odometry](const nav_msgs::msg::Odometry& m, const fdds::SampleInfo&) {
@@ -68,14 +73,19 @@ ServiceNode::ServiceNode(const ServiceConfig& config, EdgeCallbacks cb) : impl_(
       [f = cb.on_map_request](const lanegeo_msgs::srv::LoadMap_Request& m, const fdds::SampleInfo& info) {
         f(fromRequestMsg(m), replyAddressOf(info));
       });
-  p.createReader(p.topic<nav_msgs::msg::OdometryPubSubType>(dds::topicName(ns, dds::names::kOdometry)),
-                 dds::odometryReaderQos(input), impl_->odometry_listener.get());
-  p.createReader(
-      p.topic<lanegeo_msgs::msg::LaneMarkingArrayPubSubType>(dds::topicName(ns, dds::names::kLaneMarkings)),
-      dds::laneMarkingsReaderQos(input), impl_->markings_listener.get());
-  p.createReader(
-      p.topic<lanegeo_msgs::srv::LoadMap_RequestPubSubType>(dds::requestTopicName(ns, dds::names::kLoadMap)),
-      dds::serviceReaderQos(), impl_->request_listener.get());
+  impl_->initial_pose_listener = makeListener<geometry_msgs::msg::PoseWithCovarianceStamped>(
+      [f = cb.on_initial_pose](const geometry_msgs::msg::PoseWithCovarianceStamped& m, const fdds::SampleInfo&) {
+        if (f) f(fromInitialPoseMsg(m));
+      });
+  p.createReader(p.topic<nav_msgs::msg::OdometryPubSubType>(t.odometry), dds::odometryReaderQos(input),
+                 impl_->odometry_listener.get());
+  p.createReader(p.topic<lanegeo_msgs::msg::LaneMarkingArrayPubSubType>(t.lane_markings),
+                 dds::laneMarkingsReaderQos(input), impl_->markings_listener.get());
+  p.createReader(p.topic<lanegeo_msgs::srv::LoadMap_RequestPubSubType>(t.load_map_request), dds::serviceReaderQos(),
+                 impl_->request_listener.get());
+  // The topic may be the pose's own (a remap): one topic, one type.
+  p.createReader(p.topic<geometry_msgs::msg::PoseWithCovarianceStampedPubSubType>(t.initialpose),
+                 dds::initialPoseReaderQos(), impl_->initial_pose_listener.get());
 }
 
 // The participant (and with it every reader) goes first, so no listener runs while the
@@ -90,6 +100,12 @@ void ServiceNode::publishPose(const core::Estimate& e) {
 void ServiceNode::publishStatus(const StatusReport& status) {
   auto msg = toStatusMsg(status);
   impl_->status_writer->write(&msg);
+}
+
+void ServiceNode::publishTransform(const TransformReport& t) {
+  if (impl_->tf_writer == nullptr) return;
+  auto msg = dds::toTfMsg(t.stamp, t.parent, t.child, t.transform);
+  impl_->tf_writer->write(&msg);
 }
 
 void ServiceNode::publishDiagnostics(const DiagnosticsReport& diagnostics) {

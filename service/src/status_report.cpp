@@ -76,6 +76,9 @@ DiagnosticsReport diagnosticsReport(const DiagnosticsInput& in) {
   add("odometry_received", std::to_string(s.odometry_received.load()));
   add("odometry_rejected_nonfinite", std::to_string(s.odometry_rejected_nonfinite.load()));
   add("odometry_rejected_out_of_order", std::to_string(s.odometry_rejected_out_of_order.load()));
+  add("initial_poses_received", std::to_string(s.initial_poses_received.load()));
+  add("initial_poses_applied", std::to_string(s.initial_poses_applied.load()));
+  add("initial_poses_rejected", std::to_string(s.initial_poses_rejected.load()));
   const LatencySummary lat = s.latency();
   add("latency_p50_ms", number(lat.p50_ms, 3));
   add("latency_p99_ms", number(lat.p99_ms, 3));

@@ -59,6 +59,56 @@ QueuedFrame VehicleSession::receive(core::DetectionFrame&& frame) {
   return {std::move(frame), Clock::now()};
 }
 
+void VehicleSession::onInitialPose(const InitialPoseRequest& request) {
+  stats_.initial_poses_received++;
+  std::lock_guard<std::mutex> lock(initial_mutex_);
+  initial_pose_ = request;
+}
+
+std::string VehicleSession::applyInitialPose(const Prior& frame_prior) {
+  std::optional<InitialPoseRequest> r;
+  {
+    std::lock_guard<std::mutex> lock(initial_mutex_);
+    r.swap(initial_pose_);
+  }
+  if (!r) return "";
+  const std::string where = "initialpose (" + std::to_string(r->pose.x) + ", " + std::to_string(r->pose.y) +
+                            ", " + std::to_string(r->pose.yaw) + ")";
+  if (!r->frame_id.empty() && r->frame_id != config_.frames.map) {
+    stats_.initial_poses_rejected++;
+    return where + " ignored: frame_id '" + r->frame_id + "' is not the map frame '" + config_.frames.map + "'";
+  }
+  // The odometry at the pose's stamp; a stamp it does not cover (0 = now) is this frame's.
+  const Prior at = r->stamp > 0.0 ? odometry_.priorAt(r->stamp) : Prior{};
+  core::InitialPose initial;
+  initial.pose = r->pose;
+  initial.covariance = r->covariance;
+  initial.odometry = at.status == PriorStatus::Ok ? at.pose : frame_prior.pose;
+  if (!localizer_.reinitialise(initial, config_.initial_pose)) {
+    stats_.initial_poses_rejected++;
+    return where + " ignored: " + core::initialPoseProblem(initial);
+  }
+  stats_.initial_poses_applied++;
+  return where + " received, Localizer re-initialised" +
+         (at.status == PriorStatus::Ok ? "" : " (its stamp taken as this frame's)");
+}
+
+void VehicleSession::publishTransform(const core::Estimate& e, const core::Pose2& prior) {
+  const FramesConfig& f = config_.frames;
+  if (f.publish == TfPublish::Off) return;
+  TransformReport t;
+  t.stamp = e.stamp;
+  t.parent = f.map;
+  if (f.publish == TfPublish::MapToBaseLink) {
+    t.child = f.base_link;
+    t.transform = e.pose;
+  } else {  // map -> odom such that map -> odom -> base_link (the prior) is the pose
+    t.child = f.odom;
+    t.transform = e.pose.compose(prior.inverse());
+  }
+  output_.publishTransform(t);
+}
+
 bool VehicleSession::warmStart(const core::TrackSnapshot& snapshot, double first_stamp, double max_age_s) {
   const double age = first_stamp - snapshot.stamp;
   if (!(age > 0.0 && age <= max_age_s)) return false;  // also: a NaN stamp
@@ -107,12 +157,18 @@ void VehicleSession::process(QueuedFrame&& queued, const std::shared_ptr<const L
   frame.stamp = queued.frame.stamp;
   frame.prior = prior.pose;
   frame.markings = std::move(queued.frame.markings);
+  const std::string initial_note = applyInitialPose(prior);  // initialpose: between frames
   const core::Estimate e = localizer_.process(frame);
   if (!e.frame_used) return drop(queued.frame.stamp, dropReasonOf(e.status));
   // 4 outputs, stamped with the detection stamp
   stats_.frames_processed++;
-  if (e.pose_valid) output_.publishPose(e);
-  output_.publishStatus(statusFromEstimate(e, stats_.droppedTotal()));
+  if (e.pose_valid) {
+    output_.publishPose(e);
+    publishTransform(e, frame.prior);
+  }
+  StatusReport status = statusFromEstimate(e, stats_.droppedTotal());
+  if (!initial_note.empty()) status.reason = initial_note + "; " + status.reason;
+  output_.publishStatus(status);
   last_state_ = static_cast<std::uint8_t>(e.state);
   core::TrackSnapshot snapshot = localizer_.snapshot();
   {

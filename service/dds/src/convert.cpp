@@ -147,6 +147,21 @@ core::StampedPose fromPoseMsg(const geometry_msgs::msg::PoseWithCovarianceStampe
   return {fromTimeMsg(msg.header().stamp()), planarPose(msg.pose().pose())};
 }
 
+tf2_msgs::msg::TFMessage toTfMsg(double stamp_s, const std::string& parent, const std::string& child,
+                                 const core::Pose2& transform) {
+  geometry_msgs::msg::TransformStamped t;
+  t.header().stamp(toTimeMsg(stamp_s));
+  t.header().frame_id(parent);
+  t.child_frame_id(child);
+  t.transform().translation().x(transform.x);
+  t.transform().translation().y(transform.y);
+  t.transform().translation().z(0.0);
+  t.transform().rotation(yawToQuaternion(transform.yaw));
+  tf2_msgs::msg::TFMessage msg;
+  msg.transforms().push_back(std::move(t));
+  return msg;
+}
+
 core::StampedPose fromOdometryMsg(const nav_msgs::msg::Odometry& msg) {
   return {fromTimeMsg(msg.header().stamp()), planarPose(msg.pose().pose())};
 }

@@ -25,6 +25,10 @@ class FakeEdge : public service::ServiceEdge {
     statuses.push_back(s);
     cv.notify_all();
   }
+  void publishTransform(const service::TransformReport& t) override {
+    std::lock_guard<std::mutex> lock(mutex);
+    transforms.push_back(t);
+  }
   void publishDiagnostics(const service::DiagnosticsReport& d) override {
     std::lock_guard<std::mutex> lock(mutex);
     diagnostics.push_back(d);
@@ -50,6 +54,7 @@ class FakeEdge : public service::ServiceEdge {
   std::condition_variable cv;
   std::vector<core::StampedPose> poses;
   std::vector<service::StatusReport> statuses;
+  std::vector<service::TransformReport> transforms;
   std::vector<service::DiagnosticsReport> diagnostics;
   std::vector<std::pair<service::RequestId, service::MapReply>> replies;
 };

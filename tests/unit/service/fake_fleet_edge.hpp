@@ -20,6 +20,7 @@ struct FakeVehicle : service::SessionOutput {
   ~FakeVehicle() override { deleted_++; }
   void publishPose(const core::Estimate& e) override { out_.publishPose(e); }
   void publishStatus(const service::StatusReport& s) override { out_.publishStatus(s); }
+  void publishTransform(const service::TransformReport& t) override { out_.publishTransform(t); }
   FakeEdge& out_;
   std::atomic<int>& deleted_;
 };
@@ -30,9 +31,12 @@ class FakeFleetEdge : public service::FleetEdge {
   std::unique_ptr<service::SessionOutput> addVehicle(const std::string& ns, service::VehicleCallbacks cb) override {
     std::lock_guard<std::mutex> lock(mutex);
     auto& v = vehicles[ns];
-    if (!v) v = std::make_unique<FakeEdge>(service::EdgeCallbacks{cb.on_odometry, cb.on_detections, {}});
+    if (!v)
+      v = std::make_unique<FakeEdge>(
+          service::EdgeCallbacks{cb.on_odometry, cb.on_detections, {}, cb.on_initial_pose});
     v->callbacks.on_odometry = cb.on_odometry;
     v->callbacks.on_detections = cb.on_detections;
+    v->callbacks.on_initial_pose = cb.on_initial_pose;
     return std::make_unique<FakeVehicle>(*v, deleted);
   }
   void publishDiagnostics(const std::vector<service::DiagnosticsReport>&) override {}

@@ -112,6 +112,56 @@ TEST_F(ServiceConfigTest, FleetSectionIsOffByDefaultAndChecked) {
   EXPECT_NE(e.find("service.fleet.enable"), std::string::npos) << e;
 }
 
+TEST_F(ServiceConfigTest, FramesTopicsAndInitialPoseHaveDefaultsAndAreChecked) {
+  using lanegeo::service::TfPublish;
+  const auto d = lanegeo::service::loadServiceConfig(write("service: {}\n"));
+  EXPECT_EQ(d.frames.map, "map");
+  EXPECT_EQ(d.frames.odom, "odom");
+  EXPECT_EQ(d.frames.base_link, "base_link");
+  EXPECT_EQ(d.frames.publish, TfPublish::MapToOdom);
+  EXPECT_EQ(d.frame_id, "map");
+  EXPECT_EQ(d.node_name, "lanegeo_service");
+  EXPECT_EQ(d.topics.odometry, "odometry");
+  EXPECT_EQ(d.topics.diagnostics, "/diagnostics");
+  EXPECT_EQ(d.topics.tf, "");
+  EXPECT_EQ(d.initial_pose.sigmas, 3.0);
+  const auto c = lanegeo::service::loadServiceConfig(write(
+      "service:\n  node_name: loc\n  frames: {map: world, odom: odom_gnss, base_link: car, publish: map_to_base_link}\n"
+      "  topics: {odometry: /gnss/odom, lane_markings: ~/markings, tf: tf, status: status}\n"
+      "  initial_pose: {search_sigmas: 2, max_search_m: 5}\n"));
+  EXPECT_EQ(c.node_name, "loc");
+  EXPECT_EQ(c.frames.map, "world");
+  EXPECT_EQ(c.frame_id, "world");  // the poses' frame follows the map frame
+  EXPECT_EQ(c.frames.base_link, "car");
+  EXPECT_EQ(c.frames.publish, TfPublish::MapToBaseLink);
+  EXPECT_EQ(c.topics.odometry, "/gnss/odom");
+  EXPECT_EQ(c.topics.lane_markings, "~/markings");
+  EXPECT_EQ(c.topics.status, "status");
+  EXPECT_EQ(c.topics.tf, "tf");
+  EXPECT_EQ(c.initial_pose.sigmas, 2.0);
+  EXPECT_EQ(c.initial_pose.max_translation_m, 5.0);
+  EXPECT_EQ(lanegeo::service::loadServiceConfig(write("service: {frame_id: world}\n")).frames.map, "world");
+  EXPECT_EQ(lanegeo::service::loadServiceConfig(write("service: {frames: {publish: 'off'}}\n")).frames.publish,
+            TfPublish::Off);
+  std::string e = errorOf("service:\n  frames: {publish: map_to_world}\n");
+  EXPECT_NE(e.find("service.frames.publish"), std::string::npos) << e;
+  e = errorOf("service:\n  frames: {odom: map}\n");
+  EXPECT_NE(e.find("three different frames"), std::string::npos) << e;
+  e = errorOf("service:\n  frames: {base_link: /base_link}\n");
+  EXPECT_NE(e.find("service.frames.base_link"), std::string::npos) << e;
+  e = errorOf("service:\n  frame_id: a\n  frames: {map: b}\n");
+  EXPECT_NE(e.find("differs from service.frame_id"), std::string::npos) << e;
+  e = errorOf("service:\n  topics:\n    odometry: gnss//odom\n");
+  EXPECT_NE(e.find("service.yaml:3"), std::string::npos) << e;
+  EXPECT_NE(e.find("service.topics.odometry"), std::string::npos) << e;
+  e = errorOf("service:\n  topics: {odom: x}\n");
+  EXPECT_NE(e.find("service.topics.odom"), std::string::npos) << e;
+  e = errorOf("service: {node_name: 'my-node'}\n");
+  EXPECT_NE(e.find("service.node_name"), std::string::npos) << e;
+  e = errorOf("service: {initial_pose: {min_search_m: 3, max_search_m: 2}}\n");
+  EXPECT_NE(e.find("initial_pose.max_search_m"), std::string::npos) << e;
+}
+
 TEST_F(ServiceConfigTest, MissingFileIsAnError) {
   EXPECT_THROW(lanegeo::service::loadServiceConfig((dir_ / "none.yaml").string()), lanegeo::io::IoError);
 }

@@ -105,6 +105,70 @@ TEST_F(ServiceLoopTest, FramesInPosesOutAsTheLocalizerRunDirectly) {
   EXPECT_EQ(service_->stats().droppedTotal(), 0U);
 }
 
+TEST_F(ServiceLoopTest, TransformMapToOdomComposedWithThePriorIsThePose) {
+  ASSERT_EQ(loadMap((root_ / "maps" / "map.osm").string(), 1).result, MapLoadResult::Success);
+  for (const auto& p : drive_->odometry) edge_->callbacks.on_odometry(p);
+  for (std::size_t i = 0; i < 20; ++i) {
+    auto frame = drive_->detections[i];
+    edge_->callbacks.on_detections(std::move(frame));
+    ASSERT_TRUE(edge_->waitUntil([&] { return edge_->statuses.size() >= i + 1; })) << "frame " << i;
+  }
+  std::lock_guard<std::mutex> lock(edge_->mutex);
+  ASSERT_EQ(edge_->transforms.size(), edge_->poses.size());  // one per published pose
+  ASSERT_GE(edge_->poses.size(), 19U);
+  for (std::size_t k = 0; k < edge_->poses.size(); ++k) {
+    const service::TransformReport& t = edge_->transforms[k];
+    const core::StampedPose& pose = edge_->poses[k];
+    EXPECT_EQ(t.stamp, pose.stamp);  // the detection stamp
+    EXPECT_EQ(t.parent, "map");
+    EXPECT_EQ(t.child, "odom");
+    // map -> odom ⊕ odom -> base_link (the prior at the stamp) = map -> base_link (the pose)
+    const core::Pose2 prior = core::interpolatePose(drive_->odometry, pose.stamp).pose;
+    const core::Pose2 composed = t.transform.compose(prior);
+    EXPECT_NEAR(composed.x, pose.pose.x, 1e-9) << k;
+    EXPECT_NEAR(composed.y, pose.pose.y, 1e-9) << k;
+    EXPECT_NEAR(core::normalizeAngle(composed.yaw - pose.pose.yaw), 0.0, 1e-12) << k;
+  }
+}
+
+TEST_F(ServiceLoopTest, InitialPoseReinitialisesAtTheNextFrameAndTheStatusSaysSo) {
+  ASSERT_EQ(loadMap((root_ / "maps" / "map.osm").string(), 1).result, MapLoadResult::Success);
+  for (const auto& p : drive_->odometry) edge_->callbacks.on_odometry(p);
+  const auto send = [&](std::size_t i) {
+    auto frame = drive_->detections[i];
+    const std::size_t before = edge_->statuses.size();
+    edge_->callbacks.on_detections(std::move(frame));
+    EXPECT_TRUE(edge_->waitUntil([&] { return edge_->statuses.size() > before; })) << "frame " << i;
+    std::lock_guard<std::mutex> lock(edge_->mutex);
+    return edge_->statuses.back();
+  };
+  for (std::size_t i = 0; i < 10; ++i) send(i);
+  // Another frame's pose: ignored, counted.
+  service::InitialPoseRequest wrong;
+  wrong.frame_id = "odom";
+  edge_->callbacks.on_initial_pose(wrong);
+  EXPECT_NE(send(10).reason.find("ignored: frame_id 'odom' is not the map frame 'map'"), std::string::npos);
+  // The true pose at frame 11 (stamp 0: "now", this frame), σ 0.2 m, 0.02 rad.
+  service::InitialPoseRequest given;
+  given.frame_id = "map";
+  given.pose = core::interpolatePose(drive_->groundtruth, drive_->detections[11].stamp).pose;
+  given.covariance = Eigen::Vector3d(0.04, 0.04, 0.0004).asDiagonal();
+  edge_->callbacks.on_initial_pose(given);
+  const service::StatusReport s = send(11);
+  EXPECT_NE(s.reason.find("initialpose ("), std::string::npos) << s.reason;
+  EXPECT_NE(s.reason.find("Localizer re-initialised"), std::string::npos) << s.reason;
+  EXPECT_NE(s.reason.find("re-initialised around the given pose"), std::string::npos) << s.reason;
+  EXPECT_NEAR(s.search_area.x_m, 0.6, 1e-12);  // 3 σ
+  EXPECT_NEAR(s.search_area.yaw_rad, 0.06, 1e-12);
+  EXPECT_EQ(service_->stats().initial_poses_received, 2U);
+  EXPECT_EQ(service_->stats().initial_poses_applied, 1U);
+  EXPECT_EQ(service_->stats().initial_poses_rejected, 1U);
+  std::lock_guard<std::mutex> lock(edge_->mutex);
+  const core::StampedPose& p = edge_->poses.back();
+  EXPECT_EQ(p.stamp, drive_->detections[11].stamp);
+  EXPECT_LT((p.pose.translation() - given.pose.translation()).norm(), 0.6);  // within the area
+}
+
 TEST_F(ServiceLoopTest, AFrameWithoutOdometryIsDroppedWithItsReason) {
   core::DetectionFrame frame = drive_->detections[0];
   edge_->callbacks.on_detections(std::move(frame));

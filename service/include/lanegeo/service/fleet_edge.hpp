@@ -19,6 +19,7 @@ struct VehicleCallbacks {
   // Called on the edge's receive threads: must only copy and return.
   std::function<void(const core::StampedPose&)> on_odometry;
   std::function<void(core::DetectionFrame&&)> on_detections;
+  std::function<void(const InitialPoseRequest&)> on_initial_pose;
 };
 
 /// One vehicle's track as the shard serving it publishes it (lanegeo/fleet/state).
@@ -44,8 +45,9 @@ struct FleetCallbacks {
 class FleetEdge {
  public:
   virtual ~FleetEdge() = default;
-  /// The vehicle's readers (odometry, lane_markings) and writers (georeferenced_pose,
-  /// lanegeo/status) under `ns`; destroying the returned output deletes them all.
+  /// The vehicle's readers (odometry, lane_markings, initialpose) and writers
+  /// (georeferenced_pose, lanegeo/status, tf) under `ns`; destroying the returned output
+  /// deletes them all.
   virtual std::unique_ptr<SessionOutput> addVehicle(const std::string& ns, VehicleCallbacks callbacks) = 0;
   /// One /diagnostics sample: one status per vehicle, then the fleet summary.
   virtual void publishDiagnostics(const std::vector<DiagnosticsReport>& reports) = 0;

@@ -81,6 +81,10 @@ class FleetService {
       std::lock_guard<std::mutex> lock(edge_mutex);
       if (edge) edge->publishStatus(s);
     }
+    void publishTransform(const TransformReport& t) override {
+      std::lock_guard<std::mutex> lock(edge_mutex);
+      if (edge) edge->publishTransform(t);
+    }
     std::unique_ptr<SessionOutput> takeEdge() {
       std::lock_guard<std::mutex> lock(edge_mutex);
       return std::move(edge);

@@ -41,6 +41,7 @@ class LocalizationService : private SessionOutput {
   // SessionOutput of the session: forwards to the edge (created after the session).
   void publishPose(const core::Estimate& estimate) override { edge_->publishPose(estimate); }
   void publishStatus(const StatusReport& status) override { edge_->publishStatus(status); }
+  void publishTransform(const TransformReport& t) override { edge_->publishTransform(t); }
   void onDetections(core::DetectionFrame&& frame);
   void workerLoop();
   void diagnosticsLoop();

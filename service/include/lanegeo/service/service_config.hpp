@@ -6,7 +6,9 @@
 #include <string>
 #include <vector>
 
+#include "lanegeo/core/initial_pose.hpp"
 #include "lanegeo/core/localizer_config.hpp"
+#include "lanegeo/dds/ros_names.hpp"
 #include "lanegeo/io/projection.hpp"
 
 namespace lanegeo::service {
@@ -47,16 +49,48 @@ struct FleetConfig {
                                        // in detection stamps at its first frame; else cold (s)
 };
 
+/// What goes on /tf per pose (REP 105 frames, FramesConfig).
+enum class TfPublish {
+  MapToOdom,      // map -> odom = pose ⊕ prior⁻¹: map -> odom -> base_link is the pose
+  MapToBaseLink,  // map -> base_link = the pose (no odom frame in the tree)
+  Off,
+};
+
+struct FramesConfig {
+  std::string map = "map";              // the world frame (also the poses' frame_id)
+  std::string odom = "odom";            // the prior's (odometry's) frame
+  std::string base_link = "base_link";  // the vehicle
+  TfPublish publish = TfPublish::MapToOdom;
+};
+
+/// ROS 2 names of the interface before remapping (relative, absolute or ~, resolved as ROS 2
+/// does against the namespace: topic_names.hpp).
+struct TopicsConfig {
+  std::string odometry = "odometry";
+  std::string lane_markings = "lane_markings";
+  std::string georeferenced_pose = "georeferenced_pose";
+  std::string status = "lanegeo/status";
+  std::string diagnostics = "/diagnostics";
+  std::string load_map = "load_map";  // a service: rq/...Request, rr/...Reply
+  std::string tf;                     // "" = "/tf" (one vehicle) or "tf" (fleet: /<vehicle>/tf)
+  std::string initialpose = "initialpose";
+};
+
 struct ServiceConfig {
   std::string ns;                // ROS 2 namespace ("" = none)
   std::uint32_t domain_id = 0;   // DDS domain (ROS_DOMAIN_ID)
   std::string dds_profile;       // Fast DDS XML profile ("" = the loopback profile)
-  std::string frame_id = "map";  // frame_id of the published poses
+  std::string frame_id = "map";  // frame_id of the published poses (= frames.map)
   bool reliable_inputs = false;  // input readers RELIABLE (false: BEST_EFFORT, matches both)
   std::uint64_t seed = 1;        // seed of the Localizer's random engine
   double reply_wait_ms = 1000.0; // wait for a client's reply reader before replying (ms)
   double diagnostics_period_s = 1.0;  // /diagnostics publication period (s)
   std::size_t workers = 0;       // fleet: worker threads running frames (0 = one per core)
+  std::string node_name = "lanegeo_service";  // what '~' in a topic name expands with
+  FramesConfig frames;
+  TopicsConfig topics;
+  std::vector<dds::RemapRule> remaps;  // --remap FROM:=TO (command line only), in order
+  core::InitialPoseSearch initial_pose;  // initialpose: covariance -> search area
   FleetConfig fleet;
   OdometryConfig odometry;
   DetectionsConfig detections;

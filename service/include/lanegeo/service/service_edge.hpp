@@ -10,6 +10,8 @@
 #include <memory>
 #include <string>
 
+#include <Eigen/Core>
+
 #include "lanegeo/core/detection_frame.hpp"
 #include "lanegeo/core/estimate.hpp"
 #include "lanegeo/service/map_store.hpp"
@@ -32,19 +34,37 @@ struct MapReply {
   double length_m = 0.0;
 };
 
+/// A pose to start from (ROS 2 `initialpose`, geometry_msgs/PoseWithCovarianceStamped).
+struct InitialPoseRequest {
+  double stamp = 0.0;  // s; 0 (or not covered by the odometry): "now", the next frame's instant
+  std::string frame_id;
+  core::Pose2 pose;
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Identity();  // (x, y, yaw), m² / rad²
+};
+
+/// One transform on /tf: `parent` -> `child` at `stamp` (planar; z and roll, pitch 0).
+struct TransformReport {
+  double stamp = 0.0;  // s, the detection stamp
+  std::string parent;
+  std::string child;
+  core::Pose2 transform;  // the child's pose in the parent frame
+};
+
 struct EdgeCallbacks {
   // Called on the edge's receive threads: must only copy and return.
   std::function<void(const core::StampedPose&)> on_odometry;
   std::function<void(core::DetectionFrame&&)> on_detections;
   std::function<void(const MapRequest&, const RequestId&)> on_map_request;
+  std::function<void(const InitialPoseRequest&)> on_initial_pose;
 };
 
-/// What one vehicle's session publishes: its poses and statuses.
+/// What one vehicle's session publishes: its poses, statuses and transforms (/tf).
 class SessionOutput {
  public:
   virtual ~SessionOutput() = default;
   virtual void publishPose(const core::Estimate& estimate) = 0;
   virtual void publishStatus(const StatusReport& status) = 0;
+  virtual void publishTransform(const TransformReport& transform) = 0;
 };
 
 class ServiceEdge : public SessionOutput {

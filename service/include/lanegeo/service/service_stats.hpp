@@ -42,6 +42,9 @@ class ServiceStats {
   std::atomic<std::uint64_t> odometry_received{0};
   std::atomic<std::uint64_t> odometry_rejected_nonfinite{0};
   std::atomic<std::uint64_t> odometry_rejected_out_of_order{0};
+  std::atomic<std::uint64_t> initial_poses_received{0};
+  std::atomic<std::uint64_t> initial_poses_applied{0};   // the Localizer re-initialised
+  std::atomic<std::uint64_t> initial_poses_rejected{0};  // another frame_id, or not finite
   std::atomic<std::uint64_t> map_requests{0};
   std::atomic<std::uint64_t> map_requests_failed{0};
 

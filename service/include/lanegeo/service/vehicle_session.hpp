@@ -8,6 +8,7 @@
 #include <chrono>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 
 #include "lanegeo/core/detection_frame.hpp"
@@ -30,6 +31,9 @@ class VehicleSession {
   void onOdometry(const core::StampedPose& pose);
   /// Listener side: counts a received frame and stamps its receipt.
   QueuedFrame receive(core::DetectionFrame&& frame);
+  /// Listener side: keeps the pose (the newest one wins) for the next frame, which
+  /// re-initialises the Localizer around it before it is processed (counted).
+  void onInitialPose(const InitialPoseRequest& request);
 
   /// One frame on `map` (nullptr = none loaded). Waits for odometry up to
   /// odometry.wait_ms while `running` holds.
@@ -55,6 +59,9 @@ class VehicleSession {
 
  private:
   Prior waitForPrior(double stamp, const std::atomic<bool>& running);
+  /// The pending initial pose, if any, applied to the Localizer; "" or the status note.
+  std::string applyInitialPose(const Prior& frame_prior);
+  void publishTransform(const core::Estimate& e, const core::Pose2& prior);
 
   const ServiceConfig& config_;
   SessionOutput& output_;
@@ -69,6 +76,8 @@ class VehicleSession {
   mutable std::mutex reason_mutex_;
   std::string last_reason_;
   core::TrackSnapshot last_snapshot_;  // under reason_mutex_
+  std::mutex initial_mutex_;
+  std::optional<InitialPoseRequest> initial_pose_;  // under initial_mutex_
 };
 
 /// Wall-clock seconds of the steady clock (idle and timeout checks).

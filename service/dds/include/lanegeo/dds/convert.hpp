@@ -11,6 +11,7 @@
 #include "lanegeo/core/detection_frame.hpp"
 #include "lanegeo_msgs/msg/LaneMarkingArray.h"
 #include "nav_msgs/msg/Odometry.h"
+#include "tf2_msgs/msg/TFMessage.h"
 
 namespace lanegeo::dds {
 
@@ -39,6 +40,11 @@ geometry_msgs::msg::PoseWithCovarianceStamped toPoseMsg(const core::StampedPose&
 /// The planar pose of a pose message and its (x, y, yaw) covariance block.
 core::StampedPose fromPoseMsg(const geometry_msgs::msg::PoseWithCovarianceStamped& msg,
                               Eigen::Matrix3d* covariance = nullptr);
+
+/// A /tf sample of one planar transform `parent` -> `child` (the child's pose in the parent
+/// frame: translation (x, y, 0), rotation by yaw about z).
+tf2_msgs::msg::TFMessage toTfMsg(double stamp_s, const std::string& parent, const std::string& child,
+                                 const core::Pose2& transform);
 
 /// The planar pose of an odometry message (header stamp, pose.pose).
 core::StampedPose fromOdometryMsg(const nav_msgs::msg::Odometry& msg);

@@ -8,6 +8,13 @@
 //   lanegeo/status       lanegeo_msgs/msg/LocalizationStatus        out      BEST_EFFORT, KEEP_LAST 5
 //   /diagnostics         diagnostic_msgs/msg/DiagnosticArray        out      RELIABLE, KEEP_LAST 10
 //   load_map (service)   lanegeo_msgs/srv/LoadMap                   server   RELIABLE, KEEP_LAST 10, VOLATILE
+//   /tf                  tf2_msgs/msg/TFMessage                     out      RELIABLE, KEEP_LAST 100, VOLATILE
+//   initialpose          geometry_msgs/msg/PoseWithCovarianceStamped in      RELIABLE, KEEP_LAST 10, VOLATILE
+//
+// /tf has tf2_ros's TransformBroadcaster QoS (DynamicBroadcasterQoS: reliable, volatile,
+// depth 100); initialpose is read as AMCL reads it (system default QoS: reliable, depth 10),
+// matching RViz's "2D Pose Estimate" (reliable). The names are the defaults: the service
+// resolves service.topics.* and --remap (lanegeo/service/topic_names.hpp).
 //
 // A best-effort reader matches both reliable and best-effort writers, so the inputs accept
 // ROS 2 sensor-data publishers and default (reliable) publishers alike.
@@ -26,6 +33,8 @@ inline constexpr const char* kPose = "georeferenced_pose";
 inline constexpr const char* kStatus = "lanegeo/status";
 inline constexpr const char* kDiagnostics = "/diagnostics";
 inline constexpr const char* kLoadMap = "load_map";
+inline constexpr const char* kTf = "/tf";
+inline constexpr const char* kInitialPose = "initialpose";
 }  // namespace names
 
 /// Checks a ROS 2 namespace ("", "/", "car7", "/fleet/car7"): tokens of [A-Za-z0-9_],
@@ -58,6 +67,9 @@ inline eprosima::fastdds::dds::DataReaderQos laneMarkingsReaderQos(Reliability r
 inline eprosima::fastdds::dds::DataWriterQos poseWriterQos() { return writerQos(Reliability::Reliable, 10); }
 inline eprosima::fastdds::dds::DataWriterQos statusWriterQos() { return writerQos(Reliability::BestEffort, 5); }
 inline eprosima::fastdds::dds::DataWriterQos diagnosticsWriterQos() { return writerQos(Reliability::Reliable, 10); }
+inline eprosima::fastdds::dds::DataWriterQos tfWriterQos() { return writerQos(Reliability::Reliable, 100); }
+inline eprosima::fastdds::dds::DataReaderQos tfReaderQos() { return readerQos(Reliability::Reliable, 100); }
+inline eprosima::fastdds::dds::DataReaderQos initialPoseReaderQos() { return readerQos(Reliability::Reliable, 10); }
 inline eprosima::fastdds::dds::DataReaderQos serviceReaderQos() { return readerQos(Reliability::Reliable, 10); }
 inline eprosima::fastdds::dds::DataWriterQos serviceWriterQos() { return writerQos(Reliability::Reliable, 10); }
 

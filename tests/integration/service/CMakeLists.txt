@@ -41,3 +41,11 @@ foreach(t test_service_replay test_service_load_map test_service_bad_samples tes
           test_fleet_shards_failover)
   add_dependencies(${t} ${service_test_deps})
 endforeach()
+# Issue 15: /tf, initialpose and topic remapping over DDS (endpoints of its own, the client's
+# inbox and conversions compiled in from clients/src).
+lanegeo_add_gtest(NAME test_service_ros_interface
+                  SOURCES test_service_ros_interface.cpp ${PROJECT_SOURCE_DIR}/clients/src/dds_client.cpp
+                  LIBS lanegeo_service_test_support LABELS integration TIMEOUT 200)
+target_include_directories(test_service_ros_interface PRIVATE ${PROJECT_SOURCE_DIR}/clients/src)
+target_link_libraries(test_service_ros_interface PRIVATE CLI11::CLI11)
+add_dependencies(test_service_ros_interface ${service_test_deps})

@@ -163,11 +163,20 @@ void writeServiceConfig(const std::string& path, const ServiceConfigSpec& s) {
   if (!f) throw std::runtime_error("cannot write " + path);
 }
 
+namespace {
+std::vector<std::string> serviceCommand(const std::string& config_path, std::uint32_t domain,
+                                        const std::vector<std::string>& extra_args) {
+  std::vector<std::string> argv = {binDir() + "/lanegeo-service", "--config", config_path, "--domain",
+                                   std::to_string(domain), "--dds-profile", loopbackProfile()};
+  argv.insert(argv.end(), extra_args.begin(), extra_args.end());
+  return argv;
+}
+}  // namespace
+
 ServiceUnderTest::ServiceUnderTest(const std::string& config_path, const std::string& work_dir,
-                                   std::uint32_t domain)
-    : process_({binDir() + "/lanegeo-service", "--config", config_path, "--domain",
-                std::to_string(domain), "--dds-profile", loopbackProfile()},
-               work_dir + "/service.out", work_dir + "/service.err") {
+                                   std::uint32_t domain, const std::vector<std::string>& extra_args)
+    : process_(serviceCommand(config_path, domain, extra_args), work_dir + "/service.out",
+               work_dir + "/service.err") {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
   while (std::chrono::steady_clock::now() < deadline && process_.running()) {
     if (log().find("lanegeo-service: running") != std::string::npos) {

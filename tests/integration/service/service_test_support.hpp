@@ -91,8 +91,9 @@ void writeServiceConfig(const std::string& path, const ServiceConfigSpec& spec);
 /// waited for (its "running" line, at most 20 s).
 class ServiceUnderTest {
  public:
+  /// `extra_args` are appended to the command line (--remap ...).
   ServiceUnderTest(const std::string& config_path, const std::string& work_dir,
-                   std::uint32_t domain = serviceTestDomain());
+                   std::uint32_t domain = serviceTestDomain(), const std::vector<std::string>& extra_args = {});
   bool started() const { return started_; }
   ChildProcess& process() { return process_; }
   std::string log() const { return process_.readStderr(); }

@@ -1,0 +1,336 @@
+// lanegeo-service's ROS 2 fit (issue 15), over DDS on the loopback profile:
+//  - /tf: map -> odom composed with the prior (odom -> base_link) is the published pose;
+//  - initialpose re-initialises the Localizer at the next frame and the status says so;
+//  - service.topics and --remap give the DDS topics a ROS 2 node with the same names and
+//    remappings has (rmw_fastrtps: rt/ rq/ rr/), and the service works on them.
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+#include <mutex>
+#include <set>
+#include <thread>
+
+#include "dds_client.hpp"
+#include "dds_inbox.hpp"
+#include "geometry_msgs/msg/PoseWithCovarianceStampedPubSubTypes.h"
+#include "lanegeo/core/prior_interpolation.hpp"
+#include "lanegeo/dds/convert.hpp"
+#include "lanegeo/dds/topics.hpp"
+#include "lanegeo/dds/wait.hpp"
+#include "lanegeo/io/dataset.hpp"
+#include "lanegeo/io/tum.hpp"
+#include "lanegeo_msgs/msg/LaneMarkingArrayPubSubTypes.h"
+#include "lanegeo_msgs/msg/LocalizationStatusPubSubTypes.h"
+#include "nav_msgs/msg/OdometryPubSubTypes.h"
+#include "service_test_support.hpp"
+#include "tf2_msgs/msg/TFMessagePubSubTypes.h"
+
+namespace lanegeo::test {
+namespace {
+
+namespace fdds = eprosima::fastdds::dds;
+namespace rtps = eprosima::fastrtps::rtps;
+using PoseMsg = geometry_msgs::msg::PoseWithCovarianceStamped;
+using StatusMsg = lanegeo_msgs::msg::LocalizationStatus;
+
+struct Topics {  // DDS names
+  std::string odometry = "rt/odometry", lane_markings = "rt/lane_markings", pose = "rt/georeferenced_pose",
+              status = "rt/lanegeo/status", tf = "rt/tf", initialpose = "rt/initialpose";
+};
+
+/// Every TransformStamped received on /tf.
+class TfInbox : public fdds::DataReaderListener {
+ public:
+  void on_data_available(fdds::DataReader* reader) override {
+    tf2_msgs::msg::TFMessage msg;
+    fdds::SampleInfo info;
+    for (int i = 0; i < 1000 && reader->take_next_sample(&msg, &info) == ReturnCode_t::RETCODE_OK; ++i) {
+      if (!info.valid_data) continue;
+      std::lock_guard<std::mutex> lock(mutex_);
+      for (const auto& t : msg.transforms()) transforms_.push_back(t);
+    }
+  }
+  std::vector<geometry_msgs::msg::TransformStamped> all() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return transforms_;
+  }
+
+ private:
+  mutable std::mutex mutex_;
+  std::vector<geometry_msgs::msg::TransformStamped> transforms_;
+};
+
+/// A ROS 2 node's worth of endpoints on the service's topics, with the service's QoS.
+class RosLink {
+ public:
+  RosLink(std::uint32_t domain, const Topics& t) {
+    cli::DdsClientOptions o;
+    o.domain_id = domain;
+    o.profile_file = loopbackProfile();
+    participant_ = cli::makeClientParticipant(o, "lanegeo_test_ros_interface");
+    auto& p = *participant_;
+    odometry_ = &p.createWriter(p.topic<nav_msgs::msg::OdometryPubSubType>(t.odometry),
+                                dds::writerQos(dds::Reliability::Reliable, 50));
+    markings_ = &p.createWriter(p.topic<lanegeo_msgs::msg::LaneMarkingArrayPubSubType>(t.lane_markings),
+                                dds::writerQos(dds::Reliability::Reliable, 5));
+    initialpose_ = &p.createWriter(p.topic<geometry_msgs::msg::PoseWithCovarianceStampedPubSubType>(t.initialpose),
+                                   dds::writerQos(dds::Reliability::Reliable, 10));
+    pose_reader_ = &p.createReader(p.topic<geometry_msgs::msg::PoseWithCovarianceStampedPubSubType>(t.pose),
+                                   dds::readerQos(dds::Reliability::Reliable, 10), &poses);
+    p.createReader(p.topic<lanegeo_msgs::msg::LocalizationStatusPubSubType>(t.status),
+                   dds::readerQos(dds::Reliability::BestEffort, 100), &status);
+    tf_reader_ = &p.createReader(p.topic<tf2_msgs::msg::TFMessagePubSubType>(t.tf), dds::tfReaderQos(), &tf);
+  }
+  bool matched() {
+    const std::chrono::seconds w(15);
+    const bool ok = dds::waitForMatch(*odometry_, 1, w) && dds::waitForMatch(*markings_, 1, w) &&
+                    dds::waitForMatch(*initialpose_, 1, w) && dds::waitForMatch(*pose_reader_, 1, w) &&
+                    dds::waitForMatch(*tf_reader_, 1, w);
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));  // the service's side matches us too
+    return ok;
+  }
+  void publishOdometry(const io::TumRecord& r) {
+    auto m = cli::toOdometryMsg(r);
+    odometry_->write(&m);
+  }
+  void publishInitialPose(PoseMsg m) { initialpose_->write(&m); }
+  /// The frame after the odometry up to just past its stamp; true when its pose arrived.
+  bool send(const io::DetectionFrame& f, const std::vector<io::TumRecord>& odometry, std::size_t& next_odo) {
+    while (next_odo < odometry.size() && odometry[next_odo].stamp <= f.stamp) publishOdometry(odometry[next_odo++]);
+    if (next_odo < odometry.size()) publishOdometry(odometry[next_odo++]);
+    auto m = dds::toMsg(f);
+    markings_->write(&m);
+    return poses.waitForKey(cli::stampKey(f.stamp), std::chrono::seconds(3));
+  }
+
+  std::unique_ptr<dds::Participant> participant_;  // first: inboxes below outlive nothing else
+  cli::SampleInbox<PoseMsg> poses;
+  cli::SampleInbox<StatusMsg> status;
+  TfInbox tf;
+
+ private:
+  fdds::DataWriter* odometry_ = nullptr;
+  fdds::DataWriter* markings_ = nullptr;
+  fdds::DataWriter* initialpose_ = nullptr;
+  fdds::DataReader* pose_reader_ = nullptr;
+  fdds::DataReader* tf_reader_ = nullptr;
+};
+
+class RosInterface : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    simulateDataset("rural", 6, tmp_ / "ds");
+    const io::Dataset ds = io::openDataset(tmp_ / "ds");
+    odometry_records_ = io::readTumRecords(ds.odometry_path);
+    odometry_ = io::readTum(ds.odometry_path);
+    truth_ = io::readTum(*ds.groundtruth_path);
+    io::DetectionReader reader = io::openDetections(ds);
+    io::DetectionFrame f;
+    while (frames_.size() < 120 && reader.next(f)) frames_.push_back(f);
+  }
+  void start(const std::string& extra_yaml = "", const std::vector<std::string>& args = {}) {
+    ServiceConfigSpec spec;
+    spec.startup_map = tmp_ / "ds/map.osm";
+    spec.allowed_dirs = {tmp_.path()};
+    spec.extra_service_yaml = extra_yaml;
+    writeServiceConfig(tmp_ / "lanegeo.yaml", spec);
+    service_ = std::make_unique<ServiceUnderTest>(tmp_ / "lanegeo.yaml", tmp_.path(), domain_, args);
+    ASSERT_TRUE(service_->started()) << service_->log();
+  }
+  void TearDown() override {
+    link_.reset();
+    if (service_) {
+      EXPECT_EQ(service_->process().terminate(), std::optional<int>(0)) << service_->log();
+    }
+  }
+  void connect(const Topics& t = {}) {
+    link_ = std::make_unique<RosLink>(domain_, t);
+    ASSERT_TRUE(link_->matched()) << service_->log();
+  }
+  std::size_t sendRange(std::size_t from, std::size_t to) {
+    std::size_t ok = 0;
+    for (std::size_t i = from; i < to; ++i) ok += link_->send(frames_[i], odometry_records_, next_odo_);
+    return ok;
+  }
+  /// The status of the frame stamped `stamp` (best effort: may be absent).
+  std::optional<StatusMsg> statusOf(double stamp) {
+    link_->status.waitForKey(cli::stampKey(stamp), std::chrono::seconds(2));
+    for (const auto& e : link_->status.entries())
+      if (e.stamp_key == cli::stampKey(stamp)) return e.msg;
+    return std::nullopt;
+  }
+
+  TempDir tmp_;
+  std::uint32_t domain_ = serviceTestDomain();
+  std::unique_ptr<ServiceUnderTest> service_;
+  std::unique_ptr<RosLink> link_;
+  std::vector<io::TumRecord> odometry_records_;
+  std::vector<core::StampedPose> odometry_, truth_;
+  std::vector<io::DetectionFrame> frames_;
+  std::size_t next_odo_ = 0;
+};
+
+core::Pose2 planar(const geometry_msgs::msg::Transform& t) {
+  return {t.translation().x(), t.translation().y(), dds::quaternionToYaw(t.rotation())};
+}
+
+TEST_F(RosInterface, MapToOdomComposedWithThePriorIsThePublishedPose) {
+  start();
+  connect();
+  ASSERT_EQ(sendRange(0, 60), 60U) << service_->log();
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // the last transforms
+  const auto poses = link_->poses.entries();
+  const auto transforms = link_->tf.all();
+  ASSERT_EQ(transforms.size(), poses.size());
+  double worst_m = 0.0, worst_rad = 0.0;
+  for (const auto& p : poses) {
+    const auto it = std::find_if(transforms.begin(), transforms.end(), [&](const auto& t) {
+      return cli::stampKey(t.header().stamp()) == p.stamp_key;  // the detection stamp
+    });
+    ASSERT_NE(it, transforms.end()) << "no transform at the pose's stamp";
+    EXPECT_EQ(it->header().frame_id(), "map");
+    EXPECT_EQ(it->child_frame_id(), "odom");
+    // A tf listener's lookup map -> base_link: map -> odom, then the prior odom -> base_link.
+    const double stamp = dds::fromTimeMsg(p.msg.header().stamp());
+    const core::Pose2 prior = core::interpolatePose(odometry_, stamp).pose;
+    const core::Pose2 composed = planar(it->transform()).compose(prior);
+    const auto& q = p.msg.pose().pose();
+    worst_m = std::max(worst_m, std::hypot(composed.x - q.position().x(), composed.y - q.position().y()));
+    worst_rad = std::max(worst_rad, std::abs(core::normalizeAngle(composed.yaw - dds::quaternionToYaw(q.orientation()))));
+  }
+  std::cout << poses.size() << " poses: map->odom ⊕ prior - pose at most " << worst_m << " m, " << worst_rad
+            << " rad\n";
+  EXPECT_LT(worst_m, 1e-6);
+  EXPECT_LT(worst_rad, 1e-6);
+}
+
+TEST_F(RosInterface, InitialPoseReinitialisesAndTheStatusSaysSo) {
+  start();
+  connect();
+  ASSERT_EQ(sendRange(0, 30), 30U) << service_->log();
+  // RViz's "2D Pose Estimate": the true pose at frame 30, its default covariance
+  // (0.25 m², 0.25 m², (π/12)² rad²).
+  const double stamp = frames_[30].stamp;
+  PoseMsg given = dds::toPoseMsg({stamp, core::interpolatePose(truth_, stamp).pose},
+                                 Eigen::Vector3d(0.25, 0.25, 0.06853891945200942).asDiagonal(), "map");
+  link_->publishInitialPose(given);
+  const auto d = waitForDiagnostics(
+      domain_, [](const auto& m) { return counter(m, "initial_poses_received") >= 1; }, std::chrono::seconds(10));
+  ASSERT_EQ(counter(d, "initial_poses_received"), 1U);
+  ASSERT_EQ(sendRange(30, 31), 1U);
+  const auto s = statusOf(stamp);
+  ASSERT_TRUE(s.has_value());
+  EXPECT_NE(s->reason().find("initialpose ("), std::string::npos) << s->reason();
+  EXPECT_NE(s->reason().find("Localizer re-initialised"), std::string::npos) << s->reason();
+  EXPECT_NE(s->reason().find("re-initialised around the given pose"), std::string::npos) << s->reason();
+  // 3 σ of the covariance: ±1.5 m, ±0.785 rad (max_search_yaw_rad 0.8 does not cut it).
+  EXPECT_NEAR(s->search_x_m(), 1.5, 1e-9);
+  EXPECT_NEAR(s->search_y_m(), 1.5, 1e-9);
+  EXPECT_NEAR(s->search_yaw_rad(), 3.0 * std::sqrt(0.06853891945200942), 1e-9);
+  // Then the normal rules: the track goes on at the truth, TRACKING again.
+  EXPECT_GE(sendRange(31, 90), 58U);
+  const auto last = link_->poses.entries().back().msg;
+  const double last_stamp = dds::fromTimeMsg(last.header().stamp());
+  const core::Pose2 truth = core::interpolatePose(truth_, last_stamp).pose;
+  const double error = std::hypot(last.pose().pose().position().x() - truth.x, last.pose().pose().position().y() - truth.y);
+  std::cout << "position error 60 frames after initialpose: " << error << " m\n";
+  EXPECT_LT(error, 0.5);
+  const auto after = statusOf(last_stamp);
+  ASSERT_TRUE(after.has_value());
+  EXPECT_EQ(after->state(), lanegeo_msgs::msg::LocalizationStatus_Constants::TRACKING) << after->reason();
+  const auto d2 = waitForDiagnostics(
+      domain_, [](const auto& m) { return counter(m, "initial_poses_applied") >= 1; }, std::chrono::seconds(10));
+  EXPECT_EQ(counter(d2, "initial_poses_applied"), 1U);
+  EXPECT_EQ(counter(d2, "initial_poses_rejected"), 0U);
+}
+
+/// The topic names and types of the remote endpoints discovered.
+class EndpointDiscovery : public fdds::DomainParticipantListener {
+ public:
+  void on_publisher_discovery(fdds::DomainParticipant*, rtps::WriterDiscoveryInfo&& info) override {
+    if (info.status != rtps::WriterDiscoveryInfo::DISCOVERED_WRITER) return;
+    std::lock_guard<std::mutex> lock(mutex_);
+    writers_.emplace(info.info.topicName().c_str(), info.info.typeName().c_str());
+  }
+  void on_subscriber_discovery(fdds::DomainParticipant*, rtps::ReaderDiscoveryInfo&& info) override {
+    if (info.status != rtps::ReaderDiscoveryInfo::DISCOVERED_READER) return;
+    std::lock_guard<std::mutex> lock(mutex_);
+    readers_.emplace(info.info.topicName().c_str(), info.info.typeName().c_str());
+  }
+  using Set = std::set<std::pair<std::string, std::string>>;
+  Set writers() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return writers_;
+  }
+  Set readers() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return readers_;
+  }
+
+ private:
+  mutable std::mutex mutex_;
+  Set writers_, readers_;
+};
+
+TEST_F(RosInterface, RemappedNamesGiveTheDdsTopicsOfRos2AndTheServiceWorksOnThem) {
+  start("  topics:\n    odometry: /gnss/odom\n    status: ~/status\n",
+        {"--remap", "__ns:=/car7", "--remap", "lane_markings:=/perception/lanes", "-r", "/tf:=tf", "-r",
+         "georeferenced_pose:=pose/geo", "-r", "other_node:initialpose:=/nowhere"});
+  EXPECT_NE(service_->log().find("topic odometry: /gnss/odom"), std::string::npos) << service_->log();
+  EndpointDiscovery seen;
+  dds::ParticipantOptions o;
+  o.profile_file = loopbackProfile();
+  o.domain_id = domain_;
+  o.name = "lanegeo_test_discovery";
+  dds::Participant watcher(o, &seen, fdds::StatusMask::none());
+  const std::string pose_type = "geometry_msgs::msg::dds_::PoseWithCovarianceStamped_";
+  // As rmw_fastrtps names the endpoints of node /car7/lanegeo_service with these remappings:
+  const EndpointDiscovery::Set writers = {
+      {"rt/car7/pose/geo", pose_type},
+      {"rt/car7/lanegeo_service/status", "lanegeo_msgs::msg::dds_::LocalizationStatus_"},
+      {"rt/diagnostics", "diagnostic_msgs::msg::dds_::DiagnosticArray_"},
+      {"rt/car7/tf", "tf2_msgs::msg::dds_::TFMessage_"},
+      {"rr/car7/load_mapReply", "lanegeo_msgs::srv::dds_::LoadMap_Response_"}};
+  const EndpointDiscovery::Set readers = {
+      {"rt/gnss/odom", "nav_msgs::msg::dds_::Odometry_"},
+      {"rt/perception/lanes", "lanegeo_msgs::msg::dds_::LaneMarkingArray_"},
+      {"rt/car7/initialpose", pose_type},
+      {"rq/car7/load_mapRequest", "lanegeo_msgs::srv::dds_::LoadMap_Request_"}};
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(15);
+  while (std::chrono::steady_clock::now() < deadline && (seen.writers() != writers || seen.readers() != readers))
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  EXPECT_EQ(seen.writers(), writers);
+  EXPECT_EQ(seen.readers(), readers);
+  // ... and it localises on them.
+  Topics t;
+  t.odometry = "rt/gnss/odom";
+  t.lane_markings = "rt/perception/lanes";
+  t.pose = "rt/car7/pose/geo";
+  t.status = "rt/car7/lanegeo_service/status";
+  t.tf = "rt/car7/tf";
+  t.initialpose = "rt/car7/initialpose";
+  connect(t);
+  EXPECT_EQ(sendRange(0, 10), 10U) << service_->log();
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  EXPECT_EQ(link_->tf.all().size(), 10U);
+  EXPECT_GE(link_->status.size(), 9U);
+}
+
+TEST_F(RosInterface, ABadRemapRuleOrTopicNameStopsTheStart) {
+  ServiceConfigSpec spec;
+  writeServiceConfig(tmp_ / "lanegeo.yaml", spec);
+  const std::vector<std::string> base = {binDir() + "/lanegeo-service", "--config", tmp_ / "lanegeo.yaml",
+                                         "--domain", std::to_string(domain_), "--dds-profile", loopbackProfile()};
+  for (const char* bad : {"odometry:=gnss//odom", "odometry", "__ns:=/9car"}) {
+    auto argv = base;
+    argv.insert(argv.end(), {"--remap", bad});
+    const CommandResult r = runCommand(argv, tmp_.path(), std::chrono::seconds(20));
+    EXPECT_EQ(r.exit_code, 2) << bad << ": " << r.err;
+    EXPECT_NE(r.err.find("configuration error"), std::string::npos) << r.err;
+  }
+}
+
+}  // namespace
+}  // namespace lanegeo::test

@@ -8,7 +8,34 @@ service:
   namespace: ""                  # ROS 2 namespace of every topic ("" = none), e.g. car7
   domain_id: 0                   # DDS domain (ROS_DOMAIN_ID), 0..232
   dds_profile: ""                # Fast DDS XML profile; "" = config/fastdds/loopback.xml (loopback only)
-  frame_id: map                  # frame_id of the published poses
+  frame_id: map                  # frame_id of the published poses (the same as frames.map: give one)
+  node_name: lanegeo_service     # ROS 2 node name: what `~` in a topic name expands with
+  frames:                        # REP 105 frames of /tf
+    map: map                     # world frame (default: frame_id)
+    odom: odom                   # the prior's frame: the odometry pose is odom -> base_link
+    base_link: base_link         # the vehicle
+    publish: map_to_odom         # per pose on /tf, stamped with the detection stamp:
+                                 #   map_to_odom: map -> odom = pose ⊕ prior⁻¹ (map -> base_link = the pose,
+                                 #     as AMCL and other localizers publish it)
+                                 #   map_to_base_link: map -> base_link = the pose | off: nothing on /tf
+  topics:                        # ROS 2 names, resolved as ROS 2 does: /x absolute, ~/x = <namespace>/<node_name>/x,
+                                 # otherwise relative to `namespace`; then --remap FROM:=TO (command line).
+                                 # Fleet: per-vehicle names (all but diagnostics, load_map) must resolve
+                                 # inside each vehicle's namespace
+    odometry: odometry           # in, nav_msgs/msg/Odometry (the prior)
+    lane_markings: lane_markings # in, lanegeo_msgs/msg/LaneMarkingArray
+    georeferenced_pose: georeferenced_pose  # out, geometry_msgs/msg/PoseWithCovarianceStamped
+    status: lanegeo/status       # out, lanegeo_msgs/msg/LocalizationStatus
+    diagnostics: /diagnostics    # out, diagnostic_msgs/msg/DiagnosticArray
+    load_map: load_map           # service, lanegeo_msgs/srv/LoadMap
+    tf: ""                       # out, tf2_msgs/msg/TFMessage; "" = /tf (one vehicle), tf (fleet: /<vehicle>/tf)
+    initialpose: initialpose     # in, geometry_msgs/msg/PoseWithCovarianceStamped (RViz "2D Pose Estimate")
+  initial_pose:                  # initialpose: re-initialise around the pose, its covariance the search area
+    search_sigmas: 3.0           # search half-width per axis (vehicle frame) = this many σ of the covariance
+    min_search_m: 0.5            # m, bounds of the translation half-widths
+    max_search_m: 12.0           # m
+    min_search_yaw_rad: 0.02     # rad, bounds of the yaw half-width
+    max_search_yaw_rad: 0.8      # rad
   input_reliability: best_effort # odometry/lane_markings readers: best_effort (matches reliable
                                  # and best-effort writers, e.g. ROS 2 sensor data) | reliable
   seed: 1                        # seed of the Localizer's random engine (DC-SAC sampling)

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
@@ -160,6 +161,31 @@ TEST_F(ServiceConfigTest, FramesTopicsAndInitialPoseHaveDefaultsAndAreChecked) {
   EXPECT_NE(e.find("service.node_name"), std::string::npos) << e;
   e = errorOf("service: {initial_pose: {min_search_m: 3, max_search_m: 2}}\n");
   EXPECT_NE(e.find("initial_pose.max_search_m"), std::string::npos) << e;
+}
+
+TEST_F(ServiceConfigTest, ShippedConfigLoadsWithTheDefaultsOfTheRosInterface) {
+  const char* src = std::getenv("LANEGEO_SOURCE_DIR");
+  ASSERT_NE(src, nullptr);
+  const auto c = lanegeo::service::loadServiceConfig(std::string(src) + "/config/lanegeo.yaml");
+  const lanegeo::service::ServiceConfig d;
+  EXPECT_EQ(c.frames.map, d.frames.map);
+  EXPECT_EQ(c.frames.odom, d.frames.odom);
+  EXPECT_EQ(c.frames.base_link, d.frames.base_link);
+  EXPECT_EQ(c.frames.publish, d.frames.publish);
+  EXPECT_EQ(c.node_name, d.node_name);
+  EXPECT_EQ(c.topics.odometry, d.topics.odometry);
+  EXPECT_EQ(c.topics.lane_markings, d.topics.lane_markings);
+  EXPECT_EQ(c.topics.georeferenced_pose, d.topics.georeferenced_pose);
+  EXPECT_EQ(c.topics.status, d.topics.status);
+  EXPECT_EQ(c.topics.diagnostics, d.topics.diagnostics);
+  EXPECT_EQ(c.topics.load_map, d.topics.load_map);
+  EXPECT_EQ(c.topics.tf, d.topics.tf);
+  EXPECT_EQ(c.topics.initialpose, d.topics.initialpose);
+  EXPECT_EQ(c.initial_pose.sigmas, d.initial_pose.sigmas);
+  EXPECT_EQ(c.initial_pose.min_translation_m, d.initial_pose.min_translation_m);
+  EXPECT_EQ(c.initial_pose.max_translation_m, d.initial_pose.max_translation_m);
+  EXPECT_EQ(c.initial_pose.min_yaw_rad, d.initial_pose.min_yaw_rad);
+  EXPECT_EQ(c.initial_pose.max_yaw_rad, d.initial_pose.max_yaw_rad);
 }
 
 TEST_F(ServiceConfigTest, MissingFileIsAnError) {

@@ -1,6 +1,6 @@
 // The fleet service against a fake fleet edge, without DDS: admission (pattern,
 // max_vehicles), per-vehicle poses equal to the Localizer run directly on each vehicle's
-// drive, one shared map, and the retirement of silent vehicles (their entities deleted).
+// drive, one shared map, per-vehicle tf and initialpose, and the retirement of silent vehicles (their entities deleted).
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -95,14 +95,46 @@ TEST(FleetService, ServesEachVehicleAsTheLocalizerAloneAndRetiresTheSilent) {
       ASSERT_TRUE(v->waitUntil([&] { return v->statuses.size() >= i + 1; })) << ns << " frame " << i;
     }
   }
+  // Right away (the vehicles retire after 2 s of silence): each vehicle's own tf, one
+  // map -> odom per pose.
+  for (const auto& [ns, first] : first_frame) {
+    auto* v = edge->vehicle(ns);
+    std::lock_guard<std::mutex> lock(v->mutex);
+    EXPECT_EQ(v->transforms.size(), v->poses.size()) << ns;
+    EXPECT_EQ(v->transforms.back().child, "odom") << ns;
+  }
+  // initialpose of car2 only: its next frame re-initialises its Localizer, car1's goes on.
+  service::InitialPoseRequest given;
+  given.frame_id = "map";
+  given.pose = core::interpolatePose(drive.groundtruth, drive.detections[40 + kFrames].stamp).pose;
+  given.covariance = Eigen::Vector3d(0.04, 0.04, 0.0004).asDiagonal();
+  edge->vehicle("/car2")->callbacks.on_initial_pose(given);
+  for (const auto& [ns, first] : first_frame) {
+    auto frame = drive.detections[first + kFrames];
+    edge->vehicle(ns)->callbacks.on_detections(std::move(frame));
+    auto* v = edge->vehicle(ns);
+    ASSERT_TRUE(v->waitUntil([&] { return v->statuses.size() >= kFrames + 1; })) << ns;
+  }
+  {
+    auto* car1 = edge->vehicle("/car1");
+    auto* car2 = edge->vehicle("/car2");
+    std::lock_guard<std::mutex> l1(car1->mutex), l2(car2->mutex);
+    EXPECT_NE(car2->statuses.back().reason.find("Localizer re-initialised"), std::string::npos)
+        << car2->statuses.back().reason;
+    EXPECT_EQ(car1->statuses.back().reason.find("initialpose"), std::string::npos) << car1->statuses.back().reason;
+  }
+  EXPECT_EQ(fleet.vehicleStats("/car2")->initial_poses_applied, 1U);
+  EXPECT_EQ(fleet.vehicleStats("/car1")->initial_poses_received, 0U);
   for (const auto& [ns, first] : first_frame) {
     SCOPED_TRACE(ns);
     const auto expected = test::referencePoses(drive, config, map->map, kFrames, first);
     ASSERT_FALSE(expected.empty());
     auto* v = edge->vehicle(ns);
     std::lock_guard<std::mutex> lock(v->mutex);
-    test::expectSamePoses(v->poses, expected);
-    EXPECT_EQ(fleet.vehicleStats(ns)->frames_processed, kFrames);
+    ASSERT_FALSE(v->poses.empty());
+    EXPECT_EQ(v->poses.back().stamp, drive.detections[first + kFrames].stamp);  // the extra frame's
+    test::expectSamePoses({v->poses.begin(), v->poses.end() - 1}, expected);
+    EXPECT_EQ(fleet.vehicleStats(ns)->frames_processed, kFrames + 1);
     EXPECT_EQ(fleet.vehicleStats(ns)->droppedTotal(), 0U);
   }
   // Silent from now on: both retired after idle_timeout_s, their entities deleted.

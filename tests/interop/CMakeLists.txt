@@ -12,6 +12,7 @@ set(interop_types
   geometry_msgs/msg/Pose geometry_msgs/msg/PoseWithCovariance
   geometry_msgs/msg/PoseWithCovarianceStamped geometry_msgs/msg/Twist
   geometry_msgs/msg/TwistWithCovariance nav_msgs/msg/Odometry
+  geometry_msgs/msg/Transform geometry_msgs/msg/TransformStamped tf2_msgs/msg/TFMessage
   lanegeo_msgs/msg/LaneMarking lanegeo_msgs/msg/LaneMarkingArray)
 set(idl_dir ${CMAKE_CURRENT_BINARY_DIR}/ros2_idl)
 set(gen_dir ${CMAKE_CURRENT_BINARY_DIR}/cyclone_gen)

@@ -6,9 +6,10 @@
  *   M <type> <confidence> <n_points> <x> <y> ...       n_markings M lines
  * closed loop: after each D it waits (bounded) for the georeferenced_pose of that stamp.
  * Writes the poses received as TUM (one per stamp, in arrival order) and prints
- * "sent N received R timed_out T".
+ * "sent N received R timed_out T tf F". With TF.tum it also subscribes to rt/tf (tf2's QoS:
+ * reliable, keep last 100) and writes every transform received as TUM (F of them).
  *
- * usage: cyclone_replay DOMAIN INPUT OUTPUT.tum [TIMEOUT_MS]
+ * usage: cyclone_replay DOMAIN INPUT OUTPUT.tum [TIMEOUT_MS [TF.tum]]
  * Refuses to run unless CYCLONEDDS_URI is set (the test pins it to 127.0.0.1). */
 #include <inttypes.h>
 #include <math.h>
@@ -20,6 +21,7 @@
 #include "geometry_msgs/msg/PoseWithCovarianceStamped.h"
 #include "lanegeo_msgs/msg/LaneMarkingArray.h"
 #include "nav_msgs/msg/Odometry.h"
+#include "tf2_msgs/msg/TFMessage.h"
 
 enum { kMaxMarkings = 1000, kMaxPoints = 200000 };
 
@@ -65,6 +67,29 @@ static void take_poses(dds_entity_t reader, Received *r) {
   }
 }
 
+/* Every transform received on /tf, as TUM lines (stamp, translation, rotation). */
+static size_t take_tf(dds_entity_t reader, FILE *out) {
+  size_t written = 0;
+  for (int guard = 0; reader > 0 && guard < 10000; ++guard) {
+    void *samples[1] = {NULL};
+    dds_sample_info_t info[1];
+    const dds_return_t n = dds_take(reader, samples, info, 1, 1);
+    if (n <= 0) break;
+    if (info[0].valid_data) {
+      const tf2_msgs_msg_dds__TFMessage_ *m = samples[0];
+      for (uint32_t i = 0; i < m->transforms._length; ++i, ++written) {
+        const geometry_msgs_msg_dds__TransformStamped_ *t = &m->transforms._buffer[i];
+        const geometry_msgs_msg_dds__Transform_ *x = &t->transform;
+        fprintf(out, "%" PRId32 ".%09" PRIu32 " %.17g %.17g %.17g %.17g %.17g %.17g %.17g\n",
+                t->header.stamp.sec, t->header.stamp.nanosec, x->translation.x, x->translation.y,
+                x->translation.z, x->rotation.x, x->rotation.y, x->rotation.z, x->rotation.w);
+      }
+    }
+    dds_return_loan(reader, samples, n);
+  }
+  return written;
+}
+
 static int wait_matched(dds_entity_t odo, dds_entity_t marks, dds_entity_t poses, int timeout_ms) {
   for (int waited = 0; waited < timeout_ms; waited += 20) {
     dds_publication_matched_status_t a, b;
@@ -100,6 +125,8 @@ int main(int argc, char **argv) {
   if (in == NULL) return fail("cannot open the input file");
   Received received = {NULL, 0, 0, fopen(argv[3], "w")};
   if (received.out == NULL) return fail("cannot open the output file");
+  FILE *tf_out = argc > 5 ? fopen(argv[5], "w") : NULL;
+  if (argc > 5 && tf_out == NULL) return fail("cannot open the tf output file");
 
   const dds_entity_t participant = dds_create_participant(domain, NULL, NULL);
   if (participant < 0) return fail("participant creation failed");
@@ -120,6 +147,15 @@ int main(int argc, char **argv) {
   dds_delete_qos(marks_qos);
   dds_delete_qos(pose_qos);
   if (odo_writer < 0 || marks_writer < 0 || pose_reader < 0) return fail("endpoint creation failed");
+  dds_entity_t tf_reader = 0;
+  if (tf_out != NULL) {
+    const dds_entity_t tf_topic =
+        dds_create_topic(participant, &tf2_msgs_msg_dds__TFMessage__desc, "rt/tf", NULL, NULL);
+    dds_qos_t *tf_qos = qos_of(DDS_RELIABILITY_RELIABLE, 100);
+    tf_reader = dds_create_reader(participant, tf_topic, tf_qos, NULL);
+    dds_delete_qos(tf_qos);
+    if (tf_reader < 0) return fail("tf reader creation failed");
+  }
   const dds_entity_t waitset = dds_create_waitset(participant);
   const dds_entity_t readable = dds_create_readcondition(pose_reader, DDS_ANY_STATE);
   dds_waitset_attach(waitset, readable, pose_reader);
@@ -127,6 +163,7 @@ int main(int argc, char **argv) {
     return fail("lanegeo-service did not match within 15 s");
   }
   dds_sleepfor(DDS_MSECS(300)); /* the service's side matches ours */
+  size_t transforms = 0;
 
   static lanegeo_msgs_msg_dds__LaneMarking_ markings[kMaxMarkings];
   static geometry_msgs_msg_dds__Point_ points[kMaxPoints];
@@ -195,8 +232,16 @@ int main(int argc, char **argv) {
       take_poses(pose_reader, &received);
     }
     if (!seen(&received, key)) ++timed_out;
+    if (tf_out != NULL) transforms += take_tf(tf_reader, tf_out);
   }
-  printf("sent %zu received %zu timed_out %zu\n", sent, received.count, timed_out);
+  if (tf_out != NULL) { /* the last transforms (reliable, sent with the last pose) */
+    for (int waited = 0; transforms < received.count && waited < timeout_ms; waited += 50) {
+      dds_sleepfor(DDS_MSECS(50));
+      transforms += take_tf(tf_reader, tf_out);
+    }
+    fclose(tf_out);
+  }
+  printf("sent %zu received %zu timed_out %zu tf %zu\n", sent, received.count, timed_out, transforms);
   fclose(in);
   fclose(received.out);
   free(received.keys);

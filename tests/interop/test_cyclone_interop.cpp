@@ -1,13 +1,15 @@
 // Interop: cyclone_replay (Eclipse Cyclone DDS, types from Cyclone's idlc) publishes a
 // drive's odometry and lane markings to lanegeo-service (Fast DDS) and receives its
 // georeferenced_pose; the poses match what `lanegeo replay` records for the same data
-// against a fresh service. Both DDS stacks on 127.0.0.1 only, unicast discovery.
+// against a fresh service; and the map -> odom transforms it receives on /tf, composed
+// with the prior, give those poses. Both DDS stacks on 127.0.0.1 only, unicast discovery.
 #include <gtest/gtest.h>
 
 #include <cstdio>
 #include <fstream>
 #include <regex>
 
+#include "lanegeo/core/prior_interpolation.hpp"
 #include "lanegeo/dds/convert.hpp"
 #include "lanegeo/io/dataset.hpp"
 #include "lanegeo/io/tum.hpp"
@@ -74,12 +76,12 @@ TEST(CycloneInterop, PosesMatchLanegeosOwnClient) {
     ASSERT_TRUE(service.started()) << service.log();
     const auto r = runCommand(
         {binDir() + "/cyclone_replay", std::to_string(domain), tmp / "cyclone_input.txt",
-         tmp / "cyclone.tum", "3000"},
+         tmp / "cyclone.tum", "3000", tmp / "cyclone_tf.tum"},
         tmp.path(), std::chrono::seconds(120),
         {{"CYCLONEDDS_URI", "file://" + sourceDir() + "/tests/interop/cyclonedds-loopback.xml"}});
     ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
     EXPECT_NE(r.out.find("sent " + std::to_string(kFrames) + " received " + std::to_string(kFrames) +
-                         " timed_out 0"),
+                         " timed_out 0 tf " + std::to_string(kFrames)),
               std::string::npos)
         << r.out;
     EXPECT_EQ(service.process().terminate(), std::optional<int>(0)) << service.log();
@@ -91,6 +93,15 @@ TEST(CycloneInterop, PosesMatchLanegeosOwnClient) {
   std::size_t matched = 0;
   // The lanegeo record has 6 decimals (1 um); the services compute the same poses.
   EXPECT_LE(maxPositionDifference(fast, cyclone, &matched), 2e-6);
+  EXPECT_EQ(matched, kFrames);
+  // /tf as Cyclone received it (full precision): map -> odom ⊕ prior = the pose.
+  const auto transforms = io::readTum(tmp / "cyclone_tf.tum");
+  const auto odometry = io::readTum(io::openDataset(ds).odometry_path);
+  std::vector<core::StampedPose> composed;
+  for (const auto& t : transforms)
+    composed.push_back({t.stamp, t.pose.compose(core::interpolatePose(odometry, t.stamp).pose)});
+  EXPECT_EQ(composed.size(), kFrames);
+  EXPECT_LE(maxPositionDifference(composed, cyclone, &matched), 1e-6);
   EXPECT_EQ(matched, kFrames);
 }
 

@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 #include <csignal>
 #include <iostream>
+#include <optional>
 #include <sstream>
 #include <pthread.h>
 
@@ -36,6 +37,17 @@ void waitForShutdown(const sigset_t& signals) {
             << ": draining and shutting down\n";
 }
 
+/// The resolved ROS 2 names under `ns`, one log line each ("topic odometry: /odometry");
+/// `fleet_names`: only diagnostics and load_map (true) or only the others (false).
+void logTopics(const lanegeo::service::ServiceConfig& config, const std::string& ns, const std::string& what,
+               std::optional<bool> fleet_names = std::nullopt) {
+  std::istringstream topics(lanegeo::service::describeTopics(config, ns));
+  for (std::string line; std::getline(topics, line);) {
+    const bool is_fleet_name = line.rfind("diagnostics:", 0) == 0 || line.rfind("load_map:", 0) == 0;
+    if (!fleet_names || *fleet_names == is_fleet_name) std::cerr << "lanegeo-service: " << what << " " << line << "\n";
+  }
+}
+
 /// --fleet: every vehicle discovered, one session each (lanegeo/service/fleet_service.hpp).
 int runFleet(const lanegeo::service::ServiceConfig& config, const sigset_t& signals) {
   lanegeo::service::FleetService service(config);
@@ -43,6 +55,8 @@ int runFleet(const lanegeo::service::ServiceConfig& config, const sigset_t& sign
   std::cerr << "lanegeo-service: running as fleet (domain " << config.domain_id << ", namespace '"
             << config.ns << "', profile " << service.profilePath() << ")\n"
             << "lanegeo-service: map: " << service.mapSummary() << "\n";
+  logTopics(config, config.ns, "topic", true);
+  logTopics(config, "/VEHICLE", "vehicle topic", false);  // resolved in each vehicle's namespace
   waitForShutdown(signals);
   const auto vehicles = service.vehicles();
   std::uint64_t processed = 0, dropped = 0;
@@ -116,8 +130,7 @@ int main(int argc, char** argv) {
     std::cerr << "lanegeo-service: running (domain " << config.domain_id << ", namespace '"
               << config.ns << "', profile " << service.profilePath() << ")\n"
               << "lanegeo-service: map: " << service.mapSummary() << "\n";
-    std::istringstream topics(lanegeo::service::describeTopics(config, config.ns));
-    for (std::string line; std::getline(topics, line);) std::cerr << "lanegeo-service: topic " << line << "\n";
+    logTopics(config, config.ns, "topic");
     waitForShutdown(signals);
     service.stop();
     const auto& s = service.stats();

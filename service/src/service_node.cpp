@@ -22,8 +22,6 @@ namespace fdds = eprosima::fastdds::dds;
 
 }  // namespace
 
-
-
 struct ServiceNode::Impl {
   std::unique_ptr<dds::Participant> participant;
   std::unique_ptr<fdds::DataReaderListener> odometry_listener, markings_listener, request_listener,

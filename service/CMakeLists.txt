@@ -4,6 +4,7 @@ add_library(lanegeo_dds STATIC
   dds/src/participant.cpp
   dds/src/convert.cpp
   dds/src/topics.cpp
+  dds/src/ros_names.cpp
   dds/src/fleet_convert.cpp
 )
 target_include_directories(lanegeo_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/dds/include)
@@ -18,6 +19,7 @@ lanegeo_target_warnings(lanegeo_dds)
 # load_map server, diagnostics) around the Localizer, and its DDS node.
 add_library(lanegeo_service STATIC
   src/service_config.cpp
+  src/topic_names.cpp
   src/odometry_buffer.cpp
   src/frame_queue.cpp
   src/map_store.cpp

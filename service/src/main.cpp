@@ -1,11 +1,13 @@
 // lanegeo-service: the long-running localization participant.
 //   lanegeo-service --config config/lanegeo.yaml [--namespace NS] [--domain N] [--dds-profile FILE]
-//                   [--fleet] [--workers N]
+//                   [--fleet] [--workers N] [--remap FROM:=TO ...]
 // Exit codes: 0 clean shutdown (SIGINT/SIGTERM), 2 bad command line or configuration,
 // 1 start-up failure (DDS, start-up map).
 #include <CLI/CLI.hpp>
 #include <csignal>
 #include <iostream>
+#include <optional>
+#include <sstream>
 #include <pthread.h>
 
 #include "lanegeo/dds/participant.hpp"
@@ -13,6 +15,7 @@
 #include "lanegeo/io/io_error.hpp"
 #include "lanegeo/service/fleet_service.hpp"
 #include "lanegeo/service/localization_service.hpp"
+#include "lanegeo/service/topic_names.hpp"
 
 namespace {
 
@@ -34,6 +37,17 @@ void waitForShutdown(const sigset_t& signals) {
             << ": draining and shutting down\n";
 }
 
+/// The resolved ROS 2 names under `ns`, one log line each ("topic odometry: /odometry");
+/// `fleet_names`: only diagnostics and load_map (true) or only the others (false).
+void logTopics(const lanegeo::service::ServiceConfig& config, const std::string& ns, const std::string& what,
+               std::optional<bool> fleet_names = std::nullopt) {
+  std::istringstream topics(lanegeo::service::describeTopics(config, ns));
+  for (std::string line; std::getline(topics, line);) {
+    const bool is_fleet_name = line.rfind("diagnostics:", 0) == 0 || line.rfind("load_map:", 0) == 0;
+    if (!fleet_names || *fleet_names == is_fleet_name) std::cerr << "lanegeo-service: " << what << " " << line << "\n";
+  }
+}
+
 /// --fleet: every vehicle discovered, one session each (lanegeo/service/fleet_service.hpp).
 int runFleet(const lanegeo::service::ServiceConfig& config, const sigset_t& signals) {
   lanegeo::service::FleetService service(config);
@@ -41,6 +55,8 @@ int runFleet(const lanegeo::service::ServiceConfig& config, const sigset_t& sign
   std::cerr << "lanegeo-service: running as fleet (domain " << config.domain_id << ", namespace '"
             << config.ns << "', profile " << service.profilePath() << ")\n"
             << "lanegeo-service: map: " << service.mapSummary() << "\n";
+  logTopics(config, config.ns, "topic", true);
+  logTopics(config, "/VEHICLE", "vehicle topic", false);  // resolved in each vehicle's namespace
   waitForShutdown(signals);
   const auto vehicles = service.vehicles();
   std::uint64_t processed = 0, dropped = 0;
@@ -68,12 +84,16 @@ int main(int argc, char** argv) {
   long domain = -1;
   bool fleet = false;
   std::size_t workers = 0;
+  std::vector<std::string> remaps;
   app.add_option("--config", config_path, "service configuration (YAML)")->required();
   app.add_option("--namespace", ns, "ROS 2 namespace (overrides service.namespace)");
   app.add_option("--domain", domain, "DDS domain id (overrides service.domain_id)")->check(CLI::Range(0, 232));
   app.add_option("--dds-profile", profile, "Fast DDS XML profile (overrides service.dds_profile)");
   app.add_flag("--fleet", fleet, "serve every vehicle discovered (service.fleet.enabled)");
   app.add_option("--workers", workers, "fleet: worker threads (overrides service.workers; 0 = cores)");
+  app.add_option("--remap,-r", remaps,
+                 "ROS 2 remap rule FROM:=TO (as --ros-args -r; also NODE:FROM:=TO, __ns:=NS, __node:=NAME); "
+                 "repeatable, the first match wins");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -84,10 +104,19 @@ int main(int argc, char** argv) {
   try {
     config = lanegeo::service::loadServiceConfig(config_path);
     if (app.count("--namespace") > 0) config.ns = ns;
+    for (const auto& text : remaps) {
+      const auto rule = lanegeo::dds::parseRemapRule(text);
+      if (!rule.node.empty() && rule.node != config.node_name) continue;  // another node's
+      if (rule.from == "__ns") config.ns = rule.to;
+      else if (rule.from == "__node") config.node_name = rule.to;
+      else config.remaps.push_back(rule);
+    }
     config.ns = lanegeo::dds::normaliseNamespace(config.ns);
+    lanegeo::service::resolveTopics(config, config.ns);  // every name resolves, or exit 2
+    if (fleet) config.fleet.enabled = true;
+    if (config.fleet.enabled) lanegeo::service::checkFleetTopics(config);
     if (domain >= 0) config.domain_id = static_cast<std::uint32_t>(domain);
     if (!profile.empty()) config.dds_profile = profile;
-    if (fleet) config.fleet.enabled = true;
     if (app.count("--workers") > 0) config.workers = workers;
   } catch (const std::exception& e) {
     std::cerr << "lanegeo-service: configuration error: " << e.what() << "\n";
@@ -101,6 +130,7 @@ int main(int argc, char** argv) {
     std::cerr << "lanegeo-service: running (domain " << config.domain_id << ", namespace '"
               << config.ns << "', profile " << service.profilePath() << ")\n"
               << "lanegeo-service: map: " << service.mapSummary() << "\n";
+    logTopics(config, config.ns, "topic");
     waitForShutdown(signals);
     service.stop();
     const auto& s = service.stats();

@@ -117,6 +117,11 @@ class WindowGraph {
   /// old poses) and re-anchors the prior's mean at the moved oldest pose (its information
   /// rotated with the correction). Used for relocalisation, re-acquisition, warm starts.
   void applyCorrection(const Pose2& correction);
+  /// The gauge prior at `mean` with `covariance` (x, y, θ; world) instead of the first
+  /// frame's odometry pose with initial_sigma_*: a track started from a given pose
+  /// (Localizer::reinitialise). Only while the window holds one frame (else ignored); a
+  /// covariance that is not positive definite keeps the initial_sigma_* information.
+  void setGaugePrior(const Pose2& mean, const Eigen::Matrix3d& covariance);
   void clear();
 
  private:

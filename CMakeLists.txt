@@ -34,6 +34,7 @@ endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake /usr/share/cmake/geographiclib)
 include(LanegeoWarnings)
+include(LanegeoSanitizers)
 include(LanegeoTesting)
 
 # Dependencies: Debian 12 packages only (cmake/debian-packages.txt), no downloads.
@@ -67,4 +68,7 @@ endif()
 add_subdirectory(clients)
 if(LANEGEO_BUILD_TESTS)
   add_subdirectory(tests)
+endif()
+if(LANEGEO_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

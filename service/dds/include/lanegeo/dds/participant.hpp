@@ -16,6 +16,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "lanegeo/dds/type_support.hpp"
+
 namespace lanegeo::dds {
 
 /// A DDS set-up failure: the message names the entity and the reason.
@@ -66,10 +68,11 @@ class Participant {
   const std::string& profilePath() const { return profile_path_; }
 
   /// Registers the type `T` (a fastddsgen PubSubType) once and returns the topic `name`,
-  /// created on first use.
+  /// created on first use. The type is registered guarded (type_support.hpp): a payload
+  /// its deserialize would throw on is dropped as malformed.
   template <class T>
   eprosima::fastdds::dds::Topic& topic(const std::string& name) {
-    return topicOf(name, []() -> eprosima::fastdds::dds::TopicDataType* { return new T(); });
+    return topicOf(name, []() -> eprosima::fastdds::dds::TopicDataType* { return new GuardedTypeSupport<T>(); });
   }
 
   eprosima::fastdds::dds::DataWriter& createWriter(

@@ -1,0 +1,13 @@
+// libFuzzer target: the GeoJSON map reader, io::loadMap with lanes, in both projections
+// (map_fuzz.hpp).
+#include <cstddef>
+#include <cstdint>
+
+#include "fuzz_support.hpp"
+#include "map_fuzz.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  lanegeo::fuzz::fuzzMapFile(lanegeo::fuzz::writeScratch("map.geojson", data, size),
+                             lanegeo::io::MapFormat::GeoJson);
+  return 0;
+}

@@ -35,13 +35,15 @@ test-targets: build
 # own build directory. ASAN_LABELS_EXCLUDE: the labels left out (README.md, "Fuzzing and
 # sanitizers": the `slow` offline regressions take too long under ASan for CI).
 ASAN_DIR ?= build-asan
+# -O1: the sanitizer builds compile about 3x faster than at -O3 (Ceres and Eigen dominate).
+SANITIZER_OPT ?= -O1 -DNDEBUG
 ASAN_LABELS_EXCLUDE ?= targets|slow
 SANITIZER_ENV = ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1 \
 	UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	LSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitizers/lsan.supp:print_suppressions=0
 test-asan: deps
-	cmake -S . -B $(ASAN_DIR) -DCMAKE_BUILD_TYPE=Release -DLANEGEO_SANITIZE=address,undefined \
-	  -DLANEGEO_BUILD_BENCHMARKS=OFF $(CMAKE_FLAGS)
+	cmake -S . -B $(ASAN_DIR) -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS_RELEASE=$(SANITIZER_OPT)" \
+	  -DLANEGEO_SANITIZE=address,undefined -DLANEGEO_BUILD_BENCHMARKS=OFF $(CMAKE_FLAGS)
 	cmake --build $(ASAN_DIR) -j$(JOBS)
 	cd $(ASAN_DIR) && $(SANITIZER_ENV) ctest --output-on-failure -LE '$(ASAN_LABELS_EXCLUDE)'
 

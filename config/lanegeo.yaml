@@ -18,7 +18,7 @@ service:
   fleet:                         # many vehicles in one process (lanegeo-service --fleet)
     enabled: false               # false: the single-vehicle service under `namespace`
     vehicles: []                 # allow-list of vehicle namespaces (car17 or /car17); [] = any
-    pattern: ""                  # ECMAScript regex a namespace (without the leading /) must match; "" = any
+    pattern: ""                  # ECMAScript regex (<= 256 characters) a namespace (without the leading /) must match; "" = any
                                  # (with both set, either admits a vehicle)
     max_vehicles: 1000           # vehicles served at once; further discovered ones are refused (counted)
     idle_timeout_s: 30.0         # s, a vehicle without odometry or detections this long is retired

@@ -70,6 +70,8 @@ class Section {
   std::map<std::string, bool> seen_;
 };
 
+constexpr std::size_t kMaxPatternChars = 256;  // service.fleet.pattern
+
 std::string positive(const double& v) { return v > 0.0 ? "" : "must be > 0"; }
 std::string nonNegative(const double& v) { return v >= 0.0 ? "" : "must be >= 0"; }
 std::string atLeastOne(const std::size_t& v) { return v >= 1 ? "" : "must be >= 1"; }
@@ -114,6 +116,11 @@ void readService(Section s, ServiceConfig& c) {
     return std::string();
   });
   f.get<std::string>("pattern", c.fleet.pattern, [](const std::string& p) {
+    // libstdc++'s std::regex compiles (and matches) recursively: 8000 nested groups, or a
+    // 30 000-character literal, overflowed the stack and killed the start (tests/fuzz).
+    if (p.size() > kMaxPatternChars) {
+      return "at most " + std::to_string(kMaxPatternChars) + " characters (" + std::to_string(p.size()) + " given)";
+    }
     try {
       std::regex re(p, std::regex::ECMAScript);
     } catch (const std::regex_error& e) {

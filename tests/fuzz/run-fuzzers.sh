@@ -62,7 +62,7 @@ for t in $targets; do
     scratch=$(mktemp -d)
     set -- "$@" "$scratch" "$src/corpus/$t"
   fi
-  nice "$bin/$t" "$@" > "$log" 2>&1
+  "$bin/$t" "$@" > "$log" 2>&1
   rc=$?
   [ "$mode" = explore ] || rm -rf "$scratch"
   execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)

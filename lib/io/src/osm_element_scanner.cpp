@@ -8,7 +8,10 @@
 namespace lanegeo::io::detail {
 namespace {
 
-constexpr std::size_t kChunkBytes = 4 << 20;
+// Reads grow from 64 kB to 4 MB: a small map costs no 4 MB buffer (zero-filled by resize;
+// it made every small file cost milliseconds, tests/fuzz), a large one is read in 4 MB pieces.
+constexpr std::size_t kFirstChunkBytes = 64 << 10;
+constexpr std::size_t kMaxChunkBytes = 4 << 20;
 
 bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
 
@@ -26,8 +29,9 @@ bool OsmElementScanner::fill(std::size_t index) {
   while (index >= buffer_.size()) {  // bounded: each pass reads a chunk or ends
     if (!in_) return false;
     const std::size_t old = buffer_.size();
-    buffer_.resize(old + kChunkBytes);
-    in_.read(buffer_.data() + old, static_cast<std::streamsize>(kChunkBytes));
+    chunk_bytes_ = chunk_bytes_ == 0 ? kFirstChunkBytes : std::min(2 * chunk_bytes_, kMaxChunkBytes);
+    buffer_.resize(old + chunk_bytes_);
+    in_.read(buffer_.data() + old, static_cast<std::streamsize>(chunk_bytes_));
     buffer_.resize(old + static_cast<std::size_t>(in_.gcount()));
     if (in_.bad()) throw IoError(path_, "", "read error");
     if (in_.gcount() == 0) return false;
@@ -99,7 +103,7 @@ std::size_t OsmElementScanner::endOfElement(std::size_t from, std::size_t line) 
 bool OsmElementScanner::next(Element& element) {
   // Drop what was handed out before (earlier views are no longer used), in large steps so
   // the copy stays cheap.
-  if (pos_ >= kChunkBytes / 2) {
+  if (pos_ >= kMaxChunkBytes / 2) {
     buffer_.erase(0, pos_);
     pos_ = 0;
   }

@@ -38,6 +38,7 @@ class OsmElementScanner {
   std::ifstream in_;
   std::string buffer_;
   std::size_t pos_ = 0;     // next unread index in buffer_
+  std::size_t chunk_bytes_ = 0;  // size of the last read (grows to 4 MB)
   std::size_t line_ = 1;    // line at pos_
   bool in_root_ = false;
   bool root_closed_ = false;

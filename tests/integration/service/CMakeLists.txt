@@ -18,7 +18,7 @@ lanegeo_add_gtest(NAME test_service_bad_samples
                   SOURCES test_service_bad_samples.cpp
                           ${PROJECT_SOURCE_DIR}/clients/src/dds_client.cpp
                           ${PROJECT_SOURCE_DIR}/clients/src/dds_service_link.cpp
-                  LIBS lanegeo_service_test_support LABELS integration TIMEOUT 120)
+                  LIBS lanegeo_service_test_support LABELS integration TIMEOUT 240)
 target_include_directories(test_service_bad_samples PRIVATE ${PROJECT_SOURCE_DIR}/clients/src)
 target_link_libraries(test_service_bad_samples PRIVATE CLI11::CLI11)
 # lanegeo-service --fleet: several `lanegeo replay` vehicles against one process.

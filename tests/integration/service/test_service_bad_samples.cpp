@@ -5,10 +5,15 @@
 
 #include <cmath>
 #include <limits>
+#include <thread>
+#include <vector>
 
 #include "dds_service_link.hpp"
 #include "lanegeo/io/dataset.hpp"
 #include "lanegeo/io/tum.hpp"
+#include "lanegeo_msgs/msg/LaneMarkingArrayPubSubTypes.h"
+#include "nav_msgs/msg/OdometryPubSubTypes.h"
+#include "raw_sample_writer.hpp"
 #include "service_test_support.hpp"
 
 namespace lanegeo::test {
@@ -144,6 +149,37 @@ TEST_F(BadSamples, ServiceKeepsPublishingAndCountsThem) {
   EXPECT_GE(counter(d, "odometry_rejected_out_of_order"), 1U);
   EXPECT_GE(counter(d, "dropped_out_of_order"), 1U);
   EXPECT_GE(counter(d, "dropped_odometry_gap"), 1U);
+  EXPECT_TRUE(service_->process().running());
+}
+
+// Malformed CDR payloads on both input topics (tests/fuzz findings): an unknown
+// encapsulation made the generated deserialize throw through the reader's listener and
+// ended the process (std::terminate); the guarded type support drops them.
+TEST_F(BadSamples, MalformedCdrPayloadsAreDroppedAndTheServiceGoesOn) {
+  ASSERT_GE(frames_.size(), 60U);
+  EXPECT_EQ(sendGoodRange(0, 20), 20U) << service_->log();
+  dds::ParticipantOptions o;
+  o.domain_id = domain_;
+  o.profile_file = loopbackProfile();
+  o.name = "lanegeo_test_raw_samples";
+  RawSampleWriter<nav_msgs::msg::OdometryPubSubType> odometry(o, dds::topicName("", dds::names::kOdometry));
+  RawSampleWriter<lanegeo_msgs::msg::LaneMarkingArrayPubSubType> markings(
+      o, dds::topicName("", dds::names::kLaneMarkings));
+  const std::vector<std::vector<std::uint8_t>> bad = {
+      {0xec, 0x00, 0x01, 0x00, 0x00, 0x00, 0xf1, 0x53},  // non-zero first byte (fuzz reproducer)
+      {0x00, 0x04, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00},  // unknown CDR kind
+      {0x00, 0x01, 0x00}};                               // truncated header
+  ASSERT_TRUE(odometry.waitForMatch(std::chrono::seconds(10)));
+  ASSERT_TRUE(markings.waitForMatch(std::chrono::seconds(10)));
+  for (int round = 0; round < 3; ++round) {
+    for (const auto& bytes : bad) {
+      EXPECT_TRUE(odometry.write(bytes));
+      EXPECT_TRUE(markings.write(bytes));
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  }
+  EXPECT_TRUE(service_->process().running()) << service_->log();
+  EXPECT_EQ(sendGoodRange(20, 40), 20U) << "good frames after the malformed samples\n" << service_->log();
   EXPECT_TRUE(service_->process().running());
 }
 

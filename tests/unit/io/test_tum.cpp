@@ -26,6 +26,18 @@ TEST(Tum, YawFromQuaternion) {
   EXPECT_NEAR(yawFromQuaternion(c * r, s * r, s * r, c * r), kPi / 6.0, 1e-12);
 }
 
+TEST(Tum, YawOfHugeAndTinyQuaternionsIsTheirRatiosYaw) {
+  // Squares of 1e200 overflow, of 1e-200 underflow: the yaw came out NaN (tests/fuzz).
+  // (0, 0, s, s) is 90 deg whatever s; (0, 0, 1e200, 1) is 180 deg less 2e-200 rad.
+  EXPECT_NEAR(yawFromQuaternion(0, 0, 1e200, 1e200), kPi / 2.0, 1e-12);
+  EXPECT_NEAR(yawFromQuaternion(0, 0, 1e-200, 1e-200), kPi / 2.0, 1e-12);
+  EXPECT_NEAR(std::abs(yawFromQuaternion(0, 0, 1e200, 1.0)), kPi, 1e-12);
+  TempDir dir;
+  const auto poses = readTum(writeFile(dir.file("q.tum"), "1.0 0 0 0 0 0 1e200 1\n"));
+  ASSERT_EQ(poses.size(), 1U);
+  EXPECT_NEAR(std::abs(poses[0].pose.yaw), kPi, 1e-12);
+}
+
 TEST(Tum, ReadsCommentsBlankLinesAndPoses) {
   TempDir dir;
   const std::string path = writeFile(dir.file("t.tum"),

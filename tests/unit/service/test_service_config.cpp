@@ -100,6 +100,10 @@ TEST_F(ServiceConfigTest, FleetSectionIsOffByDefaultAndChecked) {
   std::string e = errorOf("service:\n  fleet:\n    pattern: \"car[\"\n");
   EXPECT_NE(e.find("service.fleet.pattern"), std::string::npos) << e;
   EXPECT_NE(e.find("bad regular expression"), std::string::npos) << e;
+  // 8000 nested groups overflowed std::regex's recursion (tests/fuzz): refused by length.
+  e = errorOf("service:\n  fleet:\n    pattern: \"" + std::string(8000, '(') + std::string(8000, ')') + "\"\n");
+  EXPECT_NE(e.find("service.fleet.pattern: at most 256 characters (16000 given)"), std::string::npos) << e;
+  EXPECT_EQ(lanegeo::service::loadServiceConfig(write("service:\n  fleet:\n    pattern: \"" + std::string(256, 'a') + "\"\n")).fleet.pattern.size(), 256U);
   e = errorOf("service:\n  fleet:\n    vehicles: [car-1]\n");
   EXPECT_NE(e.find("service.fleet.vehicles"), std::string::npos) << e;
   e = errorOf("service:\n  fleet:\n    idle_timeout_s: 0\n");

@@ -6,7 +6,7 @@ JOBS ?= 2
 BUILD_TYPE ?= Release
 CMAKE_FLAGS ?=
 
-.PHONY: all deps configure build demo test test-targets test-asan fuzz-build fuzz fuzz-smoke clean
+.PHONY: all deps configure build demo test test-targets san-configure test-asan fuzz-build fuzz fuzz-smoke clean
 
 all: build
 
@@ -31,38 +31,39 @@ test: build
 test-targets: build
 	cd $(BUILD_DIR) && ctest --output-on-failure -L targets
 
-# ASan + UBSan (-fno-sanitize-recover=all) over the unit and integration suites, in its
-# own build directory. ASAN_LABELS_EXCLUDE: the labels left out (README.md, "Fuzzing and
-# sanitizers": the `slow` offline regressions take too long under ASan for CI).
-ASAN_DIR ?= build-asan
-# -O1: the sanitizer builds compile about 3x faster than at -O3 (Ceres and Eigen dominate).
-SANITIZER_OPT ?= -O1 -DNDEBUG
-ASAN_LABELS_EXCLUDE ?= targets|slow
+# One sanitizer build (clang-14, ASan + UBSan with -fno-sanitize-recover=all, libFuzzer's
+# coverage instrumentation) in SAN_DIR serves both the fuzz targets and the test suite: CI
+# compiles the sources once for both (README.md, "Fuzzing and sanitizers").
+SAN_DIR ?= build-fuzz
+FUZZ_DIR = $(SAN_DIR)
+# -O1: about 3x faster to compile than -O3 (Ceres and Eigen dominate); asserts (ours and
+# Eigen's) stay on, as fuzzing wants them.
+SANITIZER_OPT ?= -O1
+FUZZ_CC ?= clang-14
+FUZZ_CXX ?= clang++-14
 SANITIZER_ENV = ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1 \
 	UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	LSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitizers/lsan.supp:print_suppressions=0
-test-asan: deps
-	cmake -S . -B $(ASAN_DIR) -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS_RELEASE=$(SANITIZER_OPT)" \
-	  -DLANEGEO_SANITIZE=address,undefined -DLANEGEO_BUILD_BENCHMARKS=OFF $(CMAKE_FLAGS)
-	cmake --build $(ASAN_DIR) -j$(JOBS)
-	cd $(ASAN_DIR) && $(SANITIZER_ENV) ctest --output-on-failure -LE '$(ASAN_LABELS_EXCLUDE)'
+san-configure: deps
+	cmake -S . -B $(SAN_DIR) -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS_RELEASE=$(SANITIZER_OPT)" \
+	  -DCMAKE_C_COMPILER=$(FUZZ_CC) -DCMAKE_CXX_COMPILER=$(FUZZ_CXX) -DLANEGEO_FUZZ=ON -DLANEGEO_BUILD_TESTS=ON \
+	  -DLANEGEO_BUILD_BENCHMARKS=OFF $(CMAKE_FLAGS)
 
-# libFuzzer targets (tests/fuzz/, clang-14, ASan + UBSan) in their own build directory.
+# make test-asan: the unit and integration suites under ASan + UBSan. ASAN_LABELS_EXCLUDE:
+# the labels left out (the two `slow` offline regressions take too long under ASan for CI).
+ASAN_LABELS_EXCLUDE ?= targets|slow
+test-asan: san-configure
+	cmake --build $(SAN_DIR) -j$(JOBS)
+	cd $(SAN_DIR) && $(SANITIZER_ENV) ctest --output-on-failure -LE '$(ASAN_LABELS_EXCLUDE)'
+
 # make fuzz: every target FUZZ_SECONDS on its kept corpus + the seeds (the shared maps from
-# LANEGEO_DATA_DIR are added at run time, never copied into the repository); new inputs go
-# to $(FUZZ_DIR)/corpus/<target>/, crashes to $(FUZZ_DIR)/findings/<target>/.
-# make fuzz-smoke: FUZZ_SMOKE_SECONDS per target on the kept corpus (CI).
-FUZZ_DIR ?= build-fuzz
+# LANEGEO_DATA_DIR are cut into seeds at run time, never copied into the repository); new
+# inputs go to $(SAN_DIR)/corpus/<target>/, findings to $(SAN_DIR)/findings/<target>/.
+# make fuzz-smoke: FUZZ_SMOKE_SECONDS per target on the kept corpus only (CI).
 FUZZ_SECONDS ?= 60
 FUZZ_SMOKE_SECONDS ?= 5
-FUZZ_CC ?= clang-14
-FUZZ_CXX ?= clang++-14
-fuzz-build: deps
-	cmake -S . -B $(FUZZ_DIR) -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS_RELEASE=-O1" \
-	  -DCMAKE_C_COMPILER=$(FUZZ_CC) \
-	  -DCMAKE_CXX_COMPILER=$(FUZZ_CXX) -DLANEGEO_FUZZ=ON -DLANEGEO_BUILD_TESTS=OFF \
-	  -DLANEGEO_BUILD_BENCHMARKS=OFF $(CMAKE_FLAGS)
-	cmake --build $(FUZZ_DIR) -j$(JOBS) --target lanegeo_fuzzers
+fuzz-build: san-configure
+	cmake --build $(SAN_DIR) -j$(JOBS) --target lanegeo_fuzzers
 
 fuzz: fuzz-build
 	$(SANITIZER_ENV) sh tests/fuzz/run-fuzzers.sh $(FUZZ_DIR) $(FUZZ_SECONDS) explore

@@ -41,7 +41,10 @@ FUZZ_DIR = $(SAN_DIR)
 SANITIZER_OPT ?= -O1
 FUZZ_CC ?= clang-14
 FUZZ_CXX ?= clang++-14
-SANITIZER_ENV = ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1 \
+# new_delete_type_mismatch=0: Fast DDS 2.9 itself deletes its StatisticsReaderImpl (64
+# bytes) through a base of 56 bytes (~RTPSReader, every DDS participant's teardown);
+# ASan's check would stop every DDS test there (README.md, "Fuzzing and sanitizers").
+SANITIZER_ENV = ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1:new_delete_type_mismatch=0 \
 	UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	LSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitizers/lsan.supp:print_suppressions=0
 san-configure: deps

@@ -6,7 +6,7 @@ JOBS ?= 2
 BUILD_TYPE ?= Release
 CMAKE_FLAGS ?=
 
-.PHONY: all deps configure build demo test test-targets clean
+.PHONY: all deps configure build demo test test-targets san-configure test-asan fuzz-build fuzz fuzz-smoke clean
 
 all: build
 
@@ -30,6 +30,49 @@ test: build
 
 test-targets: build
 	cd $(BUILD_DIR) && ctest --output-on-failure -L targets
+
+# One sanitizer build (clang-14, ASan + UBSan with -fno-sanitize-recover=all, libFuzzer's
+# coverage instrumentation) in SAN_DIR serves both the fuzz targets and the test suite: CI
+# compiles the sources once for both (README.md, "Fuzzing and sanitizers").
+SAN_DIR ?= build-fuzz
+FUZZ_DIR = $(SAN_DIR)
+# -O1: about 3x faster to compile than -O3 (Ceres and Eigen dominate); asserts (ours and
+# Eigen's) stay on, as fuzzing wants them.
+SANITIZER_OPT ?= -O1
+FUZZ_CC ?= clang-14
+FUZZ_CXX ?= clang++-14
+# new_delete_type_mismatch=0: Fast DDS 2.9 itself deletes its StatisticsReaderImpl (64
+# bytes) through a base of 56 bytes (~RTPSReader, every DDS participant's teardown);
+# ASan's check would stop every DDS test there (README.md, "Fuzzing and sanitizers").
+SANITIZER_ENV = ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1:new_delete_type_mismatch=0 \
+	UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+	LSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitizers/lsan.supp:print_suppressions=0
+san-configure: deps
+	cmake -S . -B $(SAN_DIR) -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS_RELEASE=$(SANITIZER_OPT)" \
+	  -DCMAKE_C_COMPILER=$(FUZZ_CC) -DCMAKE_CXX_COMPILER=$(FUZZ_CXX) -DLANEGEO_FUZZ=ON -DLANEGEO_BUILD_TESTS=ON \
+	  -DLANEGEO_BUILD_BENCHMARKS=OFF $(CMAKE_FLAGS)
+
+# make test-asan: the unit and integration suites under ASan + UBSan. ASAN_LABELS_EXCLUDE:
+# the labels left out (the two `slow` offline regressions take too long under ASan for CI).
+ASAN_LABELS_EXCLUDE ?= targets|slow
+test-asan: san-configure
+	cmake --build $(SAN_DIR) -j$(JOBS)
+	cd $(SAN_DIR) && $(SANITIZER_ENV) ctest --output-on-failure -LE '$(ASAN_LABELS_EXCLUDE)'
+
+# make fuzz: every target FUZZ_SECONDS on its kept corpus + the seeds (the shared maps from
+# LANEGEO_DATA_DIR are cut into seeds at run time, never copied into the repository); new
+# inputs go to $(SAN_DIR)/corpus/<target>/, findings to $(SAN_DIR)/findings/<target>/.
+# make fuzz-smoke: FUZZ_SMOKE_SECONDS per target on the kept corpus only (CI).
+FUZZ_SECONDS ?= 60
+FUZZ_SMOKE_SECONDS ?= 5
+fuzz-build: san-configure
+	cmake --build $(SAN_DIR) -j$(JOBS) --target lanegeo_fuzzers
+
+fuzz: fuzz-build
+	$(SANITIZER_ENV) sh tests/fuzz/run-fuzzers.sh $(FUZZ_DIR) $(FUZZ_SECONDS) explore
+
+fuzz-smoke: fuzz-build
+	$(SANITIZER_ENV) sh tests/fuzz/run-fuzzers.sh $(FUZZ_DIR) $(FUZZ_SMOKE_SECONDS) smoke
 
 clean:
 	rm -rf $(BUILD_DIR)

@@ -27,16 +27,11 @@ lanegeo_add_gtest(NAME test_fleet_replay SOURCES test_fleet_replay.cpp
                   LIBS lanegeo_service_test_support LABELS integration TIMEOUT 300)
 target_compile_definitions(test_fleet_replay PRIVATE
   LANEGEO_FLEET_TEST_VEHICLES=${LANEGEO_FLEET_TEST_VEHICLES})
-# Two --fleet shards, six real-time vehicles, a kill -9 of one shard (~22 s). Not in
-# `make test` (label `targets`, `make test-targets`): issue 11's failover is not met on
-# every run. Measured 2026-12-16, 19 runs alone on this 2-core machine: 6 passed (failover
-# 0.9-1.3 s, warm); the others failed on one moved vehicle: its poses resumed 6 s after
-# the kill, or its first pose after takeover was 4.2-5.5 m off, or the survivor counted
-# fewer warm starts. The survivor's log (`fleet: /carN: warm start from shard-a's snapshot
-# of 1.5-1.8 s ...`) shows the handover itself warm in the failing runs looked at; the
-# cause is not found yet.
+# Two --fleet shards, six real-time `lanegeo replay` vehicles, a kill -9 of one shard (~25 s):
+# the survivor takes the dead shard's vehicles over, warm. In `make test` since 2026-12-16
+# (before, 6 of 19 runs passed; the causes and the fixes are in README.md, "Several shards").
 lanegeo_add_gtest(NAME test_fleet_shards_failover SOURCES test_fleet_shards.cpp
-                  LIBS lanegeo_service_test_support lanegeo_service LABELS integration targets TIMEOUT 180)
+                  LIBS lanegeo_service_test_support lanegeo_service LABELS integration TIMEOUT 180)
 foreach(t test_service_replay test_service_load_map test_service_bad_samples test_fleet_replay
           test_fleet_shards_failover)
   add_dependencies(${t} ${service_test_deps})

@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
@@ -44,6 +45,12 @@ TempDir::TempDir() {
 }
 
 TempDir::~TempDir() {
+  // LANEGEO_KEEP_TEST_DIR=1 keeps the directory (logs, datasets, recorded poses) to debug a run.
+  const char* keep = std::getenv("LANEGEO_KEEP_TEST_DIR");
+  if (keep != nullptr && std::string(keep) == "1") {
+    std::cerr << "kept test directory " << path_ << "\n";
+    return;
+  }
   std::error_code ec;
   fs::remove_all(path_, ec);
 }
@@ -187,6 +194,15 @@ ServiceUnderTest::ServiceUnderTest(const std::string& config_path, const std::st
   }
 }
 
+namespace {
+std::map<std::string, std::string> keyValues(const diagnostic_msgs::msg::DiagnosticArray& msg) {
+  std::map<std::string, std::string> out;
+  for (const auto& st : msg.status())
+    for (const auto& kv : st.values()) out[kv.key()] = kv.value();
+  return out;
+}
+}  // namespace
+
 std::map<std::string, std::string> readDiagnostics(std::uint32_t domain,
                                                    std::chrono::milliseconds timeout) {
   dds::ParticipantOptions o;
@@ -198,12 +214,42 @@ std::map<std::string, std::string> readDiagnostics(std::uint32_t domain,
       p.topic<diagnostic_msgs::msg::DiagnosticArrayPubSubType>(dds::topicName("", dds::names::kDiagnostics)),
       dds::readerQos(dds::Reliability::Reliable, 10));
   diagnostic_msgs::msg::DiagnosticArray msg;
-  std::map<std::string, std::string> out;
-  if (!dds::takeOne(reader, msg, timeout)) return out;
-  for (const auto& st : msg.status()) {
-    for (const auto& kv : st.values()) out[kv.key()] = kv.value();
+  if (!dds::takeOne(reader, msg, timeout)) return {};
+  return keyValues(msg);
+}
+
+struct DiagnosticsMonitor::Impl {
+  dds::Participant participant;
+  eprosima::fastdds::dds::DataReader* reader = nullptr;
+  explicit Impl(const dds::ParticipantOptions& o) : participant(o) {}
+};
+
+DiagnosticsMonitor::DiagnosticsMonitor(std::uint32_t domain) {
+  dds::ParticipantOptions o;
+  o.profile_file = loopbackProfile();
+  o.domain_id = domain;
+  o.name = "lanegeo_test_diagnostics_monitor";
+  impl_ = std::make_unique<Impl>(o);
+  impl_->reader = &impl_->participant.createReader(
+      impl_->participant.topic<diagnostic_msgs::msg::DiagnosticArrayPubSubType>(
+          dds::topicName("", dds::names::kDiagnostics)),
+      dds::readerQos(dds::Reliability::Reliable, 10));
+}
+
+DiagnosticsMonitor::~DiagnosticsMonitor() = default;
+
+std::map<std::string, std::string> DiagnosticsMonitor::waitFor(
+    const std::function<bool(const std::map<std::string, std::string>&)>& predicate,
+    std::chrono::milliseconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  std::map<std::string, std::string> last;
+  diagnostic_msgs::msg::DiagnosticArray msg;
+  while (std::chrono::steady_clock::now() < deadline) {
+    if (!dds::takeOne(*impl_->reader, msg, std::chrono::milliseconds(200))) continue;
+    last = keyValues(msg);
+    if (predicate(last)) return last;
   }
-  return out;
+  return last;
 }
 
 std::uint64_t counter(const std::map<std::string, std::string>& d, const std::string& key) {

@@ -7,7 +7,9 @@
 
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -119,6 +121,25 @@ std::map<std::string, std::string> waitForDiagnostics(std::uint32_t domain, Pred
   }
   return last;
 }
+/// One reliable /diagnostics reader for a whole test (readDiagnostics makes a participant
+/// per call, whose discovery can take seconds on a loaded host): `waitFor` takes the samples
+/// as they come until `predicate` holds (at most `timeout`) and returns that sample, else
+/// the last one read (empty when none).
+class DiagnosticsMonitor {
+ public:
+  explicit DiagnosticsMonitor(std::uint32_t domain);
+  ~DiagnosticsMonitor();
+  DiagnosticsMonitor(const DiagnosticsMonitor&) = delete;
+  DiagnosticsMonitor& operator=(const DiagnosticsMonitor&) = delete;
+  std::map<std::string, std::string> waitFor(
+      const std::function<bool(const std::map<std::string, std::string>&)>& predicate,
+      std::chrono::milliseconds timeout);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
 /// A counter of the diagnostics (0 when absent).
 std::uint64_t counter(const std::map<std::string, std::string>& diagnostics, const std::string& key);
 

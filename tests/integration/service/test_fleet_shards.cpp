@@ -23,9 +23,8 @@ constexpr int kFrames = 160;          // 16 s at 10 Hz per vehicle
 constexpr double kKillAfterS = 7.0;   // after the replays started
 const std::vector<std::string> kShards = {"shard-a", "shard-b"};
 
-std::map<std::string, std::string> diagnosticsOf(std::uint32_t domain, const std::string& shard) {
-  return waitForDiagnostics(domain, [&](const auto& m) { return m.count("shard_id") && m.at("shard_id") == shard; },
-                            std::chrono::seconds(10));
+bool isShard(const std::map<std::string, std::string>& d, const std::string& shard) {
+  return d.count("shard_id") && d.at("shard_id") == shard;
 }
 
 /// Position error (m) of each pose against the ground truth at the same stamp.
@@ -45,6 +44,7 @@ TEST(FleetShards, TwoShardsSplitTheVehiclesAndTheSurvivorTakesOverWarmAfterAKill
   TempDir tmp;
   const std::vector<std::string> datasets = simulateFleetDatasets(tmp, kVehicles, 0.4);
   const std::uint32_t domain = serviceTestDomain();
+  DiagnosticsMonitor diagnostics(domain);
   std::vector<std::unique_ptr<ServiceUnderTest>> shards;
   for (const auto& id : kShards) {
     ServiceConfigSpec spec;
@@ -57,9 +57,8 @@ TEST(FleetShards, TwoShardsSplitTheVehiclesAndTheSurvivorTakesOverWarmAfterAKill
     ASSERT_TRUE(shards.back()->started()) << shards.back()->log();
   }
   for (const auto& id : kShards) {
-    const auto d = waitForDiagnostics(
-        domain, [&](const auto& m) { return m.count("shard_id") && m.at("shard_id") == id && counter(m, "shards_live") == 2; },
-        std::chrono::seconds(10));
+    const auto d = diagnostics.waitFor([&](const auto& m) { return isShard(m, id) && counter(m, "shards_live") == 2; },
+                                       std::chrono::seconds(10));
     ASSERT_EQ(counter(d, "shards_live"), 2U) << id << " does not see both shards";
   }
   std::map<std::string, std::string> owner;
@@ -84,13 +83,17 @@ TEST(FleetShards, TwoShardsSplitTheVehiclesAndTheSurvivorTakesOverWarmAfterAKill
                                  "--dds-profile", loopbackProfile()},
         tmp / (car + ".out"), tmp / (car + ".err")));
   }
-  // (b) the split while both run: each shard serves exactly its rendezvous share.
-  std::this_thread::sleep_for(std::chrono::seconds(3));
+  // (b) the split while both run: each shard serves exactly its rendezvous share (read
+  // until the kill is due: the replays' discovery takes a moment).
+  const auto kill_at = start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                   std::chrono::duration<double>(kKillAfterS));
   for (const auto& id : kShards) {
-    const auto d = diagnosticsOf(domain, id);
-    EXPECT_EQ(counter(d, "vehicles"), expected_count[id]) << id;
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(kill_at - std::chrono::steady_clock::now());
+    const auto d = diagnostics.waitFor(
+        [&](const auto& m) { return isShard(m, id) && counter(m, "vehicles") == expected_count[id]; }, left);
+    EXPECT_EQ(counter(d, "vehicles"), expected_count[id]) << id << " (or no diagnostics of it before the kill)";
   }
-  std::this_thread::sleep_until(start + std::chrono::duration<double>(kKillAfterS));
+  std::this_thread::sleep_until(kill_at);
   const double kill_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   ASSERT_EQ(::kill(shards[0]->process().pid(), SIGKILL), 0);
   ASSERT_EQ(shards[0]->process().wait(std::chrono::seconds(5)), std::optional<int>(128 + SIGKILL));
@@ -99,7 +102,8 @@ TEST(FleetShards, TwoShardsSplitTheVehiclesAndTheSurvivorTakesOverWarmAfterAKill
     const auto code = r->wait(std::chrono::seconds(60));
     ASSERT_EQ(code, std::optional<int>(0)) << r->readStdout() << r->readStderr() << shards[1]->log();
   }
-  const auto after = diagnosticsOf(domain, "shard-b");
+  const auto after = diagnostics.waitFor(
+      [&](const auto& m) { return isShard(m, "shard-b") && counter(m, "vehicles") == kVehicles; }, std::chrono::seconds(10));
   EXPECT_EQ(counter(after, "vehicles"), static_cast<std::uint64_t>(kVehicles));
   EXPECT_EQ(counter(after, "shards_live"), 1U);
   EXPECT_EQ(counter(after, "warm_starts"), expected_count["shard-a"]);

@@ -203,21 +203,6 @@ std::map<std::string, std::string> keyValues(const diagnostic_msgs::msg::Diagnos
 }
 }  // namespace
 
-std::map<std::string, std::string> readDiagnostics(std::uint32_t domain,
-                                                   std::chrono::milliseconds timeout) {
-  dds::ParticipantOptions o;
-  o.profile_file = loopbackProfile();
-  o.domain_id = domain;
-  o.name = "lanegeo_test_diagnostics";
-  dds::Participant p(o);
-  auto& reader = p.createReader(
-      p.topic<diagnostic_msgs::msg::DiagnosticArrayPubSubType>(dds::topicName("", dds::names::kDiagnostics)),
-      dds::readerQos(dds::Reliability::Reliable, 10));
-  diagnostic_msgs::msg::DiagnosticArray msg;
-  if (!dds::takeOne(reader, msg, timeout)) return {};
-  return keyValues(msg);
-}
-
 struct DiagnosticsMonitor::Impl {
   dds::Participant participant;
   eprosima::fastdds::dds::DataReader* reader = nullptr;
@@ -250,6 +235,11 @@ std::map<std::string, std::string> DiagnosticsMonitor::waitFor(
     if (predicate(last)) return last;
   }
   return last;
+}
+
+std::map<std::string, std::string> readDiagnostics(std::uint32_t domain,
+                                                   std::chrono::milliseconds timeout) {
+  return DiagnosticsMonitor(domain).waitFor([](const auto&) { return true; }, timeout);
 }
 
 std::uint64_t counter(const std::map<std::string, std::string>& d, const std::string& key) {

@@ -6,6 +6,7 @@ add_library(lanegeo_dds STATIC
   dds/src/topics.cpp
   dds/src/ros_names.cpp
   dds/src/fleet_convert.cpp
+  dds/src/wire_faults.cpp
 )
 target_include_directories(lanegeo_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/dds/include)
 # Samples convert to core types only (core::DetectionFrame, core::yawFromQuaternion): no

@@ -25,6 +25,8 @@ struct ReplayOptions {
   int timeout_ms = 2000;             // per frame (max) / after the last frame (paced)
   int discovery_timeout_ms = 10000;  // for the service to match
   std::size_t max_frames = 0;        // 0 = the whole drive
+  double drop_percent = 0.0;         // fault injection: % of outgoing sample messages lost
+  std::uint64_t drop_seed = 1;
   DdsClientOptions dds;
 };
 
@@ -71,7 +73,11 @@ int runReplay(const ReplayOptions& o) {
   }
   const auto reliability =
       o.reliability == "reliable" ? dds::Reliability::Reliable : dds::Reliability::BestEffort;
-  ServiceLink link(o.dds, reliability, "lanegeo_replay");
+  DdsClientOptions dds_options = o.dds;
+  dds_options.wire_faults.drop_fraction = o.drop_percent / 100.0;
+  dds_options.wire_faults.seed = o.drop_seed;
+  dds_options.wire_faults.counters = std::make_shared<dds::WireFaultCounters>();
+  ServiceLink link(dds_options, reliability, "lanegeo_replay");
   link.waitForService(std::chrono::milliseconds(o.discovery_timeout_ms));
   Replayer replayer(link, input);
   ReplayResult r;
@@ -92,6 +98,12 @@ int runReplay(const ReplayOptions& o) {
             << " frames/s over " << std::setprecision(2) << r.wall_s << " s"
             << std::setprecision(2) << ", latency p50 " << latency.p50_ms << " ms, p99 "
             << latency.p99_ms << " ms, max " << latency.max_ms << " ms\n";
+  if (dds_options.wire_faults.active()) {
+    const auto& c = *dds_options.wire_faults.counters;
+    std::cout << "  wire faults: dropped " << c.dropped << " of " << c.user_data_messages
+              << " messages with samples (--drop-percent " << o.drop_percent << ", seed "
+              << o.drop_seed << ")\n";
+  }
   if (!o.record_path.empty()) {
     const auto trajectory = receivedTrajectory(link.poses());
     io::writeTum(o.record_path, trajectory);
@@ -123,6 +135,13 @@ void addReplayCommand(CLI::App& app) {
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   cmd->add_option("--max-frames", o->max_frames, "Send at most this many frames (0: all)");
+  cmd->add_option("--drop-percent", o->drop_percent,
+                  "Fault injection: drop this % of the outgoing messages that carry samples "
+                  "(seeded; discovery and acknowledgements pass)")
+      ->check(CLI::Range(0.0, 100.0))
+      ->capture_default_str();
+  cmd->add_option("--drop-seed", o->drop_seed, "Seed of the --drop-percent decisions")
+      ->capture_default_str();
   addDdsClientOptions(*cmd, o->dds);
   cmd->callback([o] { throw CliExit{runReplay(*o)}; });
 }

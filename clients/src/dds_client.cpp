@@ -23,6 +23,7 @@ std::unique_ptr<dds::Participant> makeClientParticipant(const DdsClientOptions& 
   p.profile_file = o.profile_file;
   p.domain_id = o.domain_id;
   p.name = name;
+  p.wire_faults = o.wire_faults;
   return std::make_unique<dds::Participant>(p);
 }
 

@@ -21,6 +21,7 @@ struct DdsClientOptions {
   std::uint32_t domain_id = 0; // DDS domain (ROS_DOMAIN_ID)
   std::string profile_file;    // Fast DDS XML profile; empty = the loopback profile
   std::vector<std::string> remaps;  // --remap FROM:=TO: the service's rules (node lanegeo_service)
+  dds::WireFaults wire_faults;      // fault injection (replay --drop-percent); none by default
 };
 
 /// Registers --namespace, --domain, --dds-profile and --remap (-r) on `cmd`.

@@ -10,6 +10,8 @@
 
 #include <chrono>
 #include <condition_variable>
+#include <cstdint>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <set>
@@ -19,11 +21,20 @@ namespace lanegeo::service {
 // A listener drains at most this many samples per callback, so it always returns soon.
 constexpr int kMaxTakesPerCallback = 256;
 
-/// Takes every available sample of type Msg and hands it to `handle`.
+/// Called with the number of samples a best-effort reader saw lost in transit (gaps in the
+/// writer's sequence numbers) since the previous call.
+using LostHandler = std::function<void(std::uint64_t)>;
+
+/// Takes every available sample of type Msg and hands it to `handle`; reports samples lost
+/// in transit to `lost` (if set).
 template <class Msg, class Handle>
 class TakingListener : public eprosima::fastdds::dds::DataReaderListener {
  public:
-  explicit TakingListener(Handle handle) : handle_(std::move(handle)) {}
+  TakingListener(Handle handle, LostHandler lost) : handle_(std::move(handle)), lost_(std::move(lost)) {}
+  void on_sample_lost(eprosima::fastdds::dds::DataReader*,
+                      const eprosima::fastdds::dds::SampleLostStatus& status) override {
+    if (lost_ && status.total_count_change > 0) lost_(static_cast<std::uint64_t>(status.total_count_change));
+  }
   void on_data_available(eprosima::fastdds::dds::DataReader* reader) override {
     eprosima::fastdds::dds::SampleInfo info;
     for (int i = 0; i < kMaxTakesPerCallback; ++i) {
@@ -34,12 +45,13 @@ class TakingListener : public eprosima::fastdds::dds::DataReaderListener {
 
  private:
   Handle handle_;
+  LostHandler lost_;
   Msg msg_;  // reused buffer: only this listener's thread touches it
 };
 
 template <class Msg, class Handle>
-std::unique_ptr<eprosima::fastdds::dds::DataReaderListener> makeListener(Handle h) {
-  return std::make_unique<TakingListener<Msg, Handle>>(std::move(h));
+std::unique_ptr<eprosima::fastdds::dds::DataReaderListener> makeListener(Handle h, LostHandler lost = {}) {
+  return std::make_unique<TakingListener<Msg, Handle>>(std::move(h), std::move(lost));
 }
 
 /// Tracks which readers the reply writer is matched with (DataWriter::

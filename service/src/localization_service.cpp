@@ -21,6 +21,8 @@ LocalizationService::LocalizationService(ServiceConfig config, const EdgeFactory
   cb.on_detections = [this](core::DetectionFrame&& f) { onDetections(std::move(f)); };
   cb.on_map_request = [this](const MapRequest& r, const RequestId& id) { requests_.push(r, id); };
   cb.on_initial_pose = [this](const InitialPoseRequest& r) { session_->onInitialPose(r); };
+  cb.on_odometry_lost = [this](std::uint64_t n) { session_->stats().odometry_lost_in_transit += n; };
+  cb.on_detections_lost = [this](std::uint64_t n) { session_->stats().frames_lost_in_transit += n; };
   edge_ = make_edge ? make_edge(config_, std::move(cb)) : makeDdsEdge(config_, std::move(cb));
 }
 

@@ -68,11 +68,13 @@ ServiceNode::ServiceNode(const ServiceConfig& config, EdgeCallbacks cb) : impl_(
   impl_->odometry_listener = makeListener<nav_msgs::msg::Odometry>(
       [f = cb.on_odometry](const nav_msgs::msg::Odometry& m, const fdds::SampleInfo&) {
         f(dds::fromOdometryMsg(m));
-      });
+      },
+      cb.on_odometry_lost);
   impl_->markings_listener = makeListener<lanegeo_msgs::msg::LaneMarkingArray>(
       [f = cb.on_detections](const lanegeo_msgs::msg::LaneMarkingArray& m, const fdds::SampleInfo&) {
         f(dds::fromMsg(m));
-      });
+      },
+      cb.on_detections_lost);
   impl_->request_listener = makeListener<lanegeo_msgs::srv::LoadMap_Request>(
       [f = cb.on_map_request](const lanegeo_msgs::srv::LoadMap_Request& m, const fdds::SampleInfo& info) {
         f(fromRequestMsg(m), replyAddressOf(info));

@@ -73,7 +73,9 @@ DiagnosticsReport diagnosticsReport(const DiagnosticsInput& in) {
     const auto reason = static_cast<DropReason>(r);
     add(std::string("dropped_") + toString(reason), std::to_string(s.dropped(reason)));
   }
+  add("frames_lost_in_transit", std::to_string(s.frames_lost_in_transit.load()));
   add("odometry_received", std::to_string(s.odometry_received.load()));
+  add("odometry_lost_in_transit", std::to_string(s.odometry_lost_in_transit.load()));
   add("odometry_rejected_nonfinite", std::to_string(s.odometry_rejected_nonfinite.load()));
   add("odometry_rejected_out_of_order", std::to_string(s.odometry_rejected_out_of_order.load()));
   add("initial_poses_received", std::to_string(s.initial_poses_received.load()));

@@ -52,3 +52,8 @@ lanegeo_add_gtest(NAME test_service_markers
 target_include_directories(test_service_markers PRIVATE ${PROJECT_SOURCE_DIR}/clients/src)
 target_link_libraries(test_service_markers PRIVATE CLI11::CLI11)
 add_dependencies(test_service_markers ${service_test_deps})
+# Issue 12: 0 / 10 / 25 / 50 % of the input messages lost on the wire (replay --drop-percent),
+# four services in turn, a 426-frame drive at 4x real time each (~1 min).
+lanegeo_add_gtest(NAME test_service_wire_loss SOURCES test_service_wire_loss.cpp
+                  LIBS lanegeo_service_test_support lanegeo_eval LABELS integration TIMEOUT 300)
+add_dependencies(test_service_wire_loss ${service_test_deps})

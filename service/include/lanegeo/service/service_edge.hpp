@@ -57,6 +57,10 @@ struct EdgeCallbacks {
   std::function<void(core::DetectionFrame&&)> on_detections;
   std::function<void(const MapRequest&, const RequestId&)> on_map_request;
   std::function<void(const InitialPoseRequest&)> on_initial_pose;
+  /// Input samples the edge knows were lost in transit (gaps in a best-effort writer's
+  /// sequence numbers), as they are detected; may be empty.
+  std::function<void(std::uint64_t)> on_odometry_lost;
+  std::function<void(std::uint64_t)> on_detections_lost;
 };
 
 /// What one vehicle's session publishes: its poses, statuses, transforms (/tf) and, when

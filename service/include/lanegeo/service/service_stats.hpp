@@ -40,6 +40,10 @@ class ServiceStats {
   std::atomic<std::uint64_t> frames_received{0};
   std::atomic<std::uint64_t> frames_processed{0};
   std::atomic<std::uint64_t> odometry_received{0};
+  // Input samples lost before they reached the service (gaps in a best-effort writer's
+  // sequence numbers): never received, so not in frames_received / odometry_received.
+  std::atomic<std::uint64_t> frames_lost_in_transit{0};
+  std::atomic<std::uint64_t> odometry_lost_in_transit{0};
   std::atomic<std::uint64_t> odometry_rejected_nonfinite{0};
   std::atomic<std::uint64_t> odometry_rejected_out_of_order{0};
   std::atomic<std::uint64_t> initial_poses_received{0};

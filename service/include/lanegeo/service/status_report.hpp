@@ -71,7 +71,8 @@ struct DiagnosticsReport {
 
 /// "lanegeo: localization" with level OK (TRACKING), WARN (INITIALIZING, DEGRADED) or
 /// ERROR (LOST), and the counters as key-values: state, reason, frames_received,
-/// frames_processed, frames_dropped, dropped_<reason> for every reason, odometry_received,
+/// frames_processed, frames_dropped, dropped_<reason> for every reason,
+/// frames_lost_in_transit, odometry_received, odometry_lost_in_transit,
 /// odometry_rejected_nonfinite, odometry_rejected_out_of_order, initial_poses_received,
 /// initial_poses_applied, initial_poses_rejected, latency_p50_ms,
 /// latency_p99_ms, latency_max_ms (last 60 s), queue_depth, odometry_buffered, map_path,

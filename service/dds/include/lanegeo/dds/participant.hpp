@@ -17,6 +17,7 @@
 #include <string>
 
 #include "lanegeo/dds/type_support.hpp"
+#include "lanegeo/dds/wire_faults.hpp"
 
 namespace lanegeo::dds {
 
@@ -32,6 +33,8 @@ struct ParticipantOptions {
   std::string profile_name = "lanegeo_participant";
   std::uint32_t domain_id = 0;  // DDS domain (ROS_DOMAIN_ID)
   std::string name = "lanegeo"; // participant name seen by discovery tools
+  /// Fault injection (tests and experiments only): none by default.
+  WireFaults wire_faults;
 };
 
 /// The loopback-only profile this build ships: $LANEGEO_DDS_PROFILE if set, else the

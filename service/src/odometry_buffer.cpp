@@ -20,7 +20,17 @@ const char* toString(PriorStatus status) {
 OdometryPush OdometryBuffer::push(const core::StampedPose& pose) {
   if (!std::isfinite(pose.stamp) || !pose.pose.isFinite()) return OdometryPush::NonFinite;
   std::lock_guard<std::mutex> lock(mutex_);
-  if (!poses_.empty() && pose.stamp <= poses_.back().stamp) return OdometryPush::OutOfOrder;
+  if (!poses_.empty() && pose.stamp <= poses_.back().stamp) {
+    const bool far_back = config_.clock_jump_s > 0.0 && pose.stamp < poses_.back().stamp - config_.clock_jump_s;
+    if (!far_back) return OdometryPush::OutOfOrder;
+    if (!jump_run_.empty() && pose.stamp <= jump_run_.back().stamp) jump_run_.clear();
+    jump_run_.push_back(pose);
+    if (jump_run_.size() < config_.clock_jump_samples) return OdometryPush::OutOfOrder;
+    poses_.swap(jump_run_);
+    jump_run_.clear();
+    return OdometryPush::ClockJumpBack;
+  }
+  jump_run_.clear();
   poses_.push_back(pose);
   while (poses_.size() > config_.buffer_size) poses_.pop_front();
   return OdometryPush::Accepted;

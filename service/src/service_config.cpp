@@ -217,6 +217,8 @@ void readService(Section s, ServiceConfig& c) {
   o.get<double>("max_extrapolation_s", c.odometry.max_extrapolation_s, nonNegative);
   o.get<double>("wait_ms", c.odometry.wait_ms, nonNegative);
   o.get<double>("timeout_s", c.odometry.timeout_s, positive);
+  o.get<double>("clock_jump_s", c.odometry.clock_jump_s, nonNegative);
+  o.get<std::size_t>("clock_jump_samples", c.odometry.clock_jump_samples, atLeastOne);
   o.finish();
   Section d = s.sub("detections");
   d.get<std::size_t>("queue_size", c.detections.queue_size, atLeastOne);

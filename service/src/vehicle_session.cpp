@@ -54,6 +54,11 @@ void VehicleSession::onOdometry(const core::StampedPose& pose) {
     case OdometryPush::Accepted: last_odometry_wall_s_ = wallSeconds(); break;
     case OdometryPush::NonFinite: stats_.odometry_rejected_nonfinite++; break;
     case OdometryPush::OutOfOrder: stats_.odometry_rejected_out_of_order++; break;
+    case OdometryPush::ClockJumpBack:
+      stats_.odometry_clock_jumps++;
+      last_odometry_wall_s_ = wallSeconds();
+      clock_jump_pending_ = true;
+      break;
   }
 }
 
@@ -126,6 +131,16 @@ void VehicleSession::publishMarkers(const core::Estimate& e, const core::Frame& 
   markers_.published(e.stamp, wallSeconds());
 }
 
+std::string VehicleSession::restartAfterClockJump() {
+  // The odometry's poses go on where they were (only its stamps jumped), so the last pose
+  // and the prior it was estimated with place the next frame as any odometry step would.
+  if (last_track_ && localizer_.reinitialise(*last_track_, config_.initial_pose)) {
+    return "odometry clock jumped back: track restarted around its last pose";
+  }
+  localizer_.reset();
+  return "odometry clock jumped back: track restarted";
+}
+
 bool VehicleSession::warmStart(const core::TrackSnapshot& snapshot, double first_stamp, double max_age_s) {
   const double age = first_stamp - snapshot.stamp;
   if (!(age > 0.0 && age <= max_age_s)) return false;  // also: a NaN stamp
@@ -164,6 +179,7 @@ void VehicleSession::process(QueuedFrame&& queued, const std::shared_ptr<const L
   // 1 prior at the detection stamp from the odometry buffer (waits, bounded, if needed)
   const Prior prior = waitForPrior(queued.frame.stamp, running);
   if (prior.status != PriorStatus::Ok) return drop(queued.frame.stamp, dropReasonOf(prior.status));
+  const std::string jump_note = clock_jump_pending_.exchange(false) ? restartAfterClockJump() : "";
   // 2 the map of this frame: a load_map swap takes effect here, between frames
   if (map != localizer_map_) {
     localizer_map_ = map;
@@ -174,13 +190,15 @@ void VehicleSession::process(QueuedFrame&& queued, const std::shared_ptr<const L
   frame.stamp = queued.frame.stamp;
   frame.prior = prior.pose;
   frame.markings = std::move(queued.frame.markings);
-  const std::string initial_note = applyInitialPose(prior);  // initialpose: between frames
+  std::string initial_note = applyInitialPose(prior);  // initialpose: between frames
+  if (!jump_note.empty()) initial_note = initial_note.empty() ? jump_note : jump_note + "; " + initial_note;
   const bool markers_due = markersDue(frame.stamp);
   const core::Estimate e = localizer_.process(frame);
   if (!e.frame_used) return drop(queued.frame.stamp, dropReasonOf(e.status));
   // 4 outputs, stamped with the detection stamp
   stats_.frames_processed++;
   if (e.pose_valid) {
+    last_track_ = core::InitialPose{e.pose, e.covariance, frame.prior};
     output_.publishPose(e);
     publishTransform(e, frame.prior);
     if (markers_due) publishMarkers(e, frame, map.get());

@@ -13,14 +13,17 @@ lanegeo_add_gtest(NAME test_service_replay SOURCES test_service_replay.cpp
                   LIBS lanegeo_service_test_support LABELS integration TIMEOUT 300)
 lanegeo_add_gtest(NAME test_service_load_map SOURCES test_service_load_map.cpp
                   LIBS lanegeo_service_test_support LABELS integration TIMEOUT 200)
-# Drives the service with the client's own DDS endpoints (compiled in from clients/src).
-lanegeo_add_gtest(NAME test_service_bad_samples
-                  SOURCES test_service_bad_samples.cpp
-                          ${PROJECT_SOURCE_DIR}/clients/src/dds_client.cpp
-                          ${PROJECT_SOURCE_DIR}/clients/src/dds_service_link.cpp
-                  LIBS lanegeo_service_test_support LABELS integration TIMEOUT 240)
-target_include_directories(test_service_bad_samples PRIVATE ${PROJECT_SOURCE_DIR}/clients/src)
-target_link_libraries(test_service_bad_samples PRIVATE CLI11::CLI11)
+# Drive the service with the client's own DDS endpoints (compiled in from clients/src):
+# bad samples, and (issue 12) detections before odometry, late / out-of-order odometry,
+# 1 000 stale frames, clock jumps of +-1 h (one fixture, input_samples_fixture.hpp).
+foreach(t test_service_bad_samples test_service_timing_faults)
+  lanegeo_add_gtest(NAME ${t} SOURCES ${t}.cpp
+                            ${PROJECT_SOURCE_DIR}/clients/src/dds_client.cpp
+                            ${PROJECT_SOURCE_DIR}/clients/src/dds_service_link.cpp
+                    LIBS lanegeo_service_test_support LABELS integration TIMEOUT 300)
+  target_include_directories(${t} PRIVATE ${PROJECT_SOURCE_DIR}/clients/src)
+  target_link_libraries(${t} PRIVATE CLI11::CLI11)
+endforeach()
 # lanegeo-service --fleet: several `lanegeo replay` vehicles against one process.
 set(LANEGEO_FLEET_TEST_VEHICLES 20 CACHE STRING "Vehicles of the fleet integration test")
 lanegeo_add_gtest(NAME test_fleet_replay SOURCES test_fleet_replay.cpp
@@ -32,7 +35,7 @@ target_compile_definitions(test_fleet_replay PRIVATE
 # (before, 6 of 19 runs passed; the causes and the fixes are in README.md, "Several shards").
 lanegeo_add_gtest(NAME test_fleet_shards_failover SOURCES test_fleet_shards.cpp
                   LIBS lanegeo_service_test_support lanegeo_service LABELS integration TIMEOUT 180)
-foreach(t test_service_replay test_service_load_map test_service_bad_samples test_fleet_replay
+foreach(t test_service_replay test_service_load_map test_service_bad_samples test_service_timing_faults test_fleet_replay
           test_fleet_shards_failover)
   add_dependencies(${t} ${service_test_deps})
 endforeach()

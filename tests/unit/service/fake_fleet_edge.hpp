@@ -34,7 +34,7 @@ class FakeFleetEdge : public service::FleetEdge {
     auto& v = vehicles[ns];
     if (!v)
       v = std::make_unique<FakeEdge>(
-          service::EdgeCallbacks{cb.on_odometry, cb.on_detections, {}, cb.on_initial_pose});
+          service::EdgeCallbacks{cb.on_odometry, cb.on_detections, {}, cb.on_initial_pose, {}, {}});
     v->callbacks.on_odometry = cb.on_odometry;
     v->callbacks.on_detections = cb.on_detections;
     v->callbacks.on_initial_pose = cb.on_initial_pose;

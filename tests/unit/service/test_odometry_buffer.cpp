@@ -63,4 +63,37 @@ TEST(OdometryBuffer, ReportsWhyThereIsNoPrior) {
   EXPECT_EQ(b.newestStamp().value(), 3.0);
 }
 
+TEST(OdometryBuffer, ThreeSamplesInARowFarInThePastAreAClockJumpBack) {
+  service::OdometryConfig c = config();
+  c.clock_jump_s = 10.0;
+  c.clock_jump_samples = 3;
+  OdometryBuffer b(c);
+  for (double t : {3600.0, 3600.1, 3600.2}) EXPECT_EQ(b.push({t, {t, 0.0, 0.0}}), OdometryPush::Accepted);
+  // 5 s back: within clock_jump_s, an ordinary out-of-order sample, never a jump.
+  for (double t : {3595.0, 3595.1, 3595.2, 3595.3}) EXPECT_EQ(b.push({t, {0.0, 0.0, 0.0}}), OdometryPush::OutOfOrder);
+  // A lone sample 1 h back, then an in-order one: the run is broken.
+  EXPECT_EQ(b.push({0.0, {9.0, 0.0, 0.0}}), OdometryPush::OutOfOrder);
+  EXPECT_EQ(b.push({3600.3, {3600.3, 0.0, 0.0}}), OdometryPush::Accepted);
+  // Two far back, then one going backwards among them: the run restarts at that one.
+  EXPECT_EQ(b.push({1.0, {1.0, 0.0, 0.0}}), OdometryPush::OutOfOrder);
+  EXPECT_EQ(b.push({1.1, {1.1, 0.0, 0.0}}), OdometryPush::OutOfOrder);
+  EXPECT_EQ(b.push({0.5, {0.5, 0.0, 0.0}}), OdometryPush::OutOfOrder);
+  EXPECT_EQ(b.push({0.6, {0.6, 0.0, 0.0}}), OdometryPush::OutOfOrder);
+  EXPECT_EQ(b.push({0.7, {0.7, 0.0, 0.0}}), OdometryPush::ClockJumpBack);  // 0.5, 0.6, 0.7
+  EXPECT_EQ(b.size(), 3U);
+  EXPECT_EQ(b.newestStamp().value(), 0.7);
+  EXPECT_NEAR(b.priorAt(0.55).pose.x, 0.55, 1e-12);  // the new time base interpolates
+  EXPECT_EQ(b.priorAt(3600.0).status, PriorStatus::NotCovered);
+  EXPECT_EQ(b.push({0.8, {0.8, 0.0, 0.0}}), OdometryPush::Accepted);
+}
+
+TEST(OdometryBuffer, ClockJumpDetectionOffRejectsEveryOlderSample) {
+  service::OdometryConfig c = config();
+  c.clock_jump_s = 0.0;
+  OdometryBuffer b(c);
+  EXPECT_EQ(b.push({3600.0, {0.0, 0.0, 0.0}}), OdometryPush::Accepted);
+  for (int i = 0; i < 10; ++i) EXPECT_EQ(b.push({0.1 * i, {0.0, 0.0, 0.0}}), OdometryPush::OutOfOrder);
+  EXPECT_EQ(b.newestStamp().value(), 3600.0);
+}
+
 }  // namespace

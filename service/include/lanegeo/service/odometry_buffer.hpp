@@ -13,7 +13,12 @@
 
 namespace lanegeo::service {
 
-enum class OdometryPush { Accepted, NonFinite, OutOfOrder };
+enum class OdometryPush {
+  Accepted,
+  NonFinite,
+  OutOfOrder,     // rejected: not after the newest pose
+  ClockJumpBack,  // accepted: the clock jumped back, the buffer restarted (config.clock_jump_s)
+};
 
 enum class PriorStatus {
   Ok,          // interpolated (or held within max_extrapolation_s)
@@ -35,7 +40,9 @@ class OdometryBuffer {
   explicit OdometryBuffer(const OdometryConfig& config) : config_(config) {}
 
   /// Appends a pose; rejects non-finite values and stamps not after the newest one.
-  /// The oldest pose is dropped beyond buffer_size.
+  /// The oldest pose is dropped beyond buffer_size. The config.clock_jump_samples-th
+  /// consecutive sample more than config.clock_jump_s older than the newest (each after the
+  /// one before it) replaces the buffer with that run: ClockJumpBack.
   OdometryPush push(const core::StampedPose& pose);
   /// The prior at `stamp`, interpolated between the bracketing poses.
   Prior priorAt(double stamp) const;
@@ -47,6 +54,7 @@ class OdometryBuffer {
   OdometryConfig config_;
   mutable std::mutex mutex_;
   std::deque<core::StampedPose> poses_;
+  std::deque<core::StampedPose> jump_run_;  // candidate samples of a clock jump back
 };
 
 }  // namespace lanegeo::service

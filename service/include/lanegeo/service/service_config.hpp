@@ -20,6 +20,11 @@ struct OdometryConfig {
   double max_extrapolation_s = 0.05;  // hold the newest pose this far past its stamp (s)
   double wait_ms = 100.0;             // a frame not yet covered by odometry waits this long (ms)
   double timeout_s = 1.0;             // no odometry for longer: state DEGRADED (s)
+  // A clock jump back: `clock_jump_samples` consecutive samples (in order among themselves)
+  // stamped more than clock_jump_s before the newest pose restart the buffer from them,
+  // and the track restarts around its last pose. A lone old sample is only rejected.
+  double clock_jump_s = 10.0;         // s; 0 = never (every older sample is rejected)
+  std::size_t clock_jump_samples = 3;
 };
 
 struct DetectionsConfig {

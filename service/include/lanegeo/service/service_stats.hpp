@@ -46,6 +46,7 @@ class ServiceStats {
   std::atomic<std::uint64_t> odometry_lost_in_transit{0};
   std::atomic<std::uint64_t> odometry_rejected_nonfinite{0};
   std::atomic<std::uint64_t> odometry_rejected_out_of_order{0};
+  std::atomic<std::uint64_t> odometry_clock_jumps{0};  // clock jumps back (odometry.clock_jump_s)
   std::atomic<std::uint64_t> initial_poses_received{0};
   std::atomic<std::uint64_t> initial_poses_applied{0};   // the Localizer re-initialised
   std::atomic<std::uint64_t> initial_poses_rejected{0};  // another frame_id, or not finite

@@ -73,7 +73,7 @@ struct DiagnosticsReport {
 /// ERROR (LOST), and the counters as key-values: state, reason, frames_received,
 /// frames_processed, frames_dropped, dropped_<reason> for every reason,
 /// frames_lost_in_transit, odometry_received, odometry_lost_in_transit,
-/// odometry_rejected_nonfinite, odometry_rejected_out_of_order, initial_poses_received,
+/// odometry_rejected_nonfinite, odometry_rejected_out_of_order, odometry_clock_jumps, initial_poses_received,
 /// initial_poses_applied, initial_poses_rejected, latency_p50_ms,
 /// latency_p99_ms, latency_max_ms (last 60 s), queue_depth, odometry_buffered, map_path,
 /// map_markings, map_length_m, map_requests, map_requests_failed.

@@ -66,6 +66,9 @@ class VehicleSession {
   /// frame's detail); after it, publishes them.
   bool markersDue(double stamp);
   void publishMarkers(const core::Estimate& e, const core::Frame& frame, const LoadedMap* map);
+  /// After the odometry's clock jumped back: the Localizer restarts around the last pose
+  /// (its covariance the search area), or from scratch without one; the status note.
+  std::string restartAfterClockJump();
 
   const ServiceConfig& config_;
   SessionOutput& output_;
@@ -74,6 +77,8 @@ class VehicleSession {
   core::Localizer localizer_;                        // process() only
   MarkerThrottle markers_;                           // process() only
   std::shared_ptr<const LoadedMap> localizer_map_;   // process() only
+  std::optional<core::InitialPose> last_track_;      // process() only: last pose, its prior
+  std::atomic<bool> clock_jump_pending_{false};
   std::atomic<double> last_detection_wall_s_{0.0};
   std::atomic<double> last_odometry_wall_s_{0.0};
   std::atomic<double> last_status_wall_s_{0.0};

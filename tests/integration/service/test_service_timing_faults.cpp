@@ -3,6 +3,8 @@
 // forward and back. None stops the service; each is counted; tracking comes back.
 #include <gtest/gtest.h>
 
+#include <signal.h>
+
 #include <cmath>
 #include <iostream>
 #include <map>
@@ -147,6 +149,44 @@ TEST_F(TimingFaults, ClockJumpsOfAnHourForwardAndBackTrackAgainWithin5s) {
       domain_, [](const auto& m) { return counter(m, "odometry_clock_jumps") >= 1; }, std::chrono::seconds(10));
   EXPECT_EQ(counter(d, "odometry_clock_jumps"), 1U) << "the forward jump is no jump back";
   EXPECT_TRUE(service_->process().running());
+}
+
+TEST_F(TimingFaults, KilledAndRestartedMidDriveTracksAgainWithin5sOfDrive) {
+  // The drive at real time (10 Hz), the way a vehicle keeps publishing: kill -9 after frame
+  // 80, a new service started at once (its start-up on a thread of its own), frames sent on.
+  const auto start = std::chrono::steady_clock::now();
+  auto sendAtItsTime = [&](std::size_t i) {
+    std::this_thread::sleep_until(start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                              std::chrono::duration<double>(frames_[i].stamp - frames_[0].stamp)));
+    while (next_odo_ < odometry_.size() && odometry_[next_odo_].stamp <= frames_[i].stamp + 0.05) {
+      link_->publishOdometry(odometry_[next_odo_++]);
+    }
+    link_->publishFrame(frames_[i]);
+  };
+  for (std::size_t i = 0; i <= 80; ++i) sendAtItsTime(i);
+  ASSERT_TRUE(link_->poses().waitForCount(75, std::chrono::seconds(5))) << service_->log();
+  ASSERT_EQ(::kill(service_->process().pid(), SIGKILL), 0);
+  service_->process().wait(std::chrono::seconds(5));
+  std::unique_ptr<ServiceUnderTest> restarted;
+  std::thread starter([&] { restarted = std::make_unique<ServiceUnderTest>(tmp_ / "lanegeo.yaml", tmp_.path(), domain_); });
+  for (std::size_t i = 81; i < 200; ++i) sendAtItsTime(i);
+  starter.join();
+  ASSERT_TRUE(restarted->started()) << restarted->log();
+  service_ = std::move(restarted);
+  link_->poses().waitForCount(link_->poses().size() + 1, std::chrono::seconds(1));
+  // The first frame after the kill with a pose and a TRACKING status.
+  std::size_t tracking_at = 200;
+  for (std::size_t i = 81; i < 200 && tracking_at == 200; ++i) {
+    const std::int64_t key = cli::stampKey(frames_[i].stamp);
+    bool pose = false;
+    for (const auto& e : link_->poses().entries()) pose = pose || e.stamp_key == key;
+    if (pose && stateOf(*link_, key) == kTracking) tracking_at = i;
+  }
+  const double after_s = frames_[tracking_at < 200 ? tracking_at : 199].stamp - frames_[80].stamp;
+  std::cout << "kill -9 after frame 80: TRACKING again at frame " << tracking_at << ", " << after_s
+            << " s of drive after the kill\n";
+  EXPECT_LT(tracking_at, 200U);
+  EXPECT_LE(after_s, 5.0) << service_->log();
 }
 
 }  // namespace

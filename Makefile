@@ -6,7 +6,7 @@ JOBS ?= 2
 BUILD_TYPE ?= Release
 CMAKE_FLAGS ?=
 
-.PHONY: paper-tables all deps configure build demo test test-targets san-configure test-asan fuzz-build fuzz fuzz-smoke clean
+.PHONY: soak paper-tables all deps configure build demo test test-targets san-configure test-asan fuzz-build fuzz fuzz-smoke clean
 
 all: build
 
@@ -37,6 +37,14 @@ test-targets: build
 # PAPER_ARGS narrows it, e.g. PAPER_ARGS="--seeds 3 --km 0.5".
 paper-tables: build
 	$(BUILD_DIR)/bin/lanegeo paper-tables --out $(BUILD_DIR)/paper $(PAPER_ARGS)
+
+# 24 h of driving at 10 Hz through a spawned lanegeo-service, closed loop (README.md, "Soak"):
+# the rural drive of seed 3 looped; RSS and p99 sampled every SOAK_SAMPLE frames into
+# $(BUILD_DIR)/soak/soak.{csv,svg}. Hours on this machine; SOAK_FRAMES=20000 for a short one.
+SOAK_FRAMES ?= 864000
+SOAK_SAMPLE ?= 5000
+soak: build
+	tests/bench/soak.sh $(BUILD_DIR) $(SOAK_FRAMES) $(SOAK_SAMPLE)
 
 # One sanitizer build (clang-14, ASan + UBSan with -fno-sanitize-recover=all, libFuzzer's
 # coverage instrumentation) in SAN_DIR serves both the fuzz targets and the test suite: CI

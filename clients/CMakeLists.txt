@@ -15,7 +15,7 @@ target_link_libraries(lanegeo PRIVATE CLI11::CLI11 lanegeo_eval lanegeo_sim lane
 if(LANEGEO_WITH_DDS)
   target_sources(lanegeo PRIVATE src/cmd_selftest.cpp
     src/cmd_replay.cpp src/cmd_load_map.cpp src/cmd_echo.cpp src/cmd_status.cpp
-    src/cmd_bench_dds.cpp src/dds_client.cpp src/dds_service_link.cpp src/dds_replayer.cpp
+    src/cmd_bench_dds.cpp src/cmd_bench_soak.cpp src/soak_report.cpp src/dds_client.cpp src/dds_service_link.cpp src/dds_replayer.cpp
     src/dds_replay_input.cpp src/dds_load_map_client.cpp src/dds_print.cpp
     src/dds_service_process.cpp)
   target_link_libraries(lanegeo PRIVATE lanegeo_dds)

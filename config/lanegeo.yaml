@@ -246,7 +246,8 @@ localizer:
     max_polylines_per_frame: 200            # polylines beyond are ignored
     max_detection_range_m: 80.0             # m, farther detection points are dropped
     max_abs_coordinate_m: 1.0e7             # m, |prior x| or |prior y| above: frame skipped
-    max_prior_jump_m: 100.0                 # m, prior moved more since the last frame: skipped
+    max_prior_jump_m: 100.0                 # m, prior moved more since the last frame: skipped ...
+    prior_jump_restart_frames: 3            # ... unless it stays: this many in a row restart the track there
     min_segment_m: 0.01                     # m, closer consecutive detection points: duplicates
     local_map_max_radius_m: 120.0           # m, cap of the local-map query radius
     use_marking_type: true                  # false: detection types treated as Unknown

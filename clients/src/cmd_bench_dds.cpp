@@ -157,10 +157,7 @@ int runBench(const BenchOptions& o) {
 }  // namespace
 
 void addBenchDdsCommand(CLI::App& app) {
-  // `bench` may already hold other benchmarks' sub-commands.
-  const auto existing = app.get_subcommands([](CLI::App* a) { return a->get_name() == "bench"; });
-  CLI::App* bench = existing.empty() ? app.add_subcommand("bench", "Benchmarks") : existing.front();
-  bench->require_subcommand(1);
+  CLI::App* bench = benchGroup(app);
   auto o = std::make_shared<BenchOptions>();
   auto* cmd = bench->add_subcommand(
       "dds", "End-to-end latency and sustained rate through a running lanegeo-service");

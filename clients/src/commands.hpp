@@ -27,6 +27,16 @@ void addLoadMapCommand(CLI::App& app);
 void addEchoCommand(CLI::App& app);
 void addStatusCommand(CLI::App& app);
 void addBenchDdsCommand(CLI::App& app);
+void addBenchSoakCommand(CLI::App& app);  // cmd_bench_soak.cpp
 #endif
+
+/// The `bench` sub-command of `app`, created on first use (several benchmarks share it).
+inline CLI::App* benchGroup(CLI::App& app) {
+  const auto existing = app.get_subcommands([](CLI::App* a) { return a->get_name() == "bench"; });
+  if (!existing.empty()) return existing.front();
+  CLI::App* bench = app.add_subcommand("bench", "Benchmarks");
+  bench->require_subcommand(1);
+  return bench;
+}
 
 }  // namespace lanegeo::cli

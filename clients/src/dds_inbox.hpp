@@ -69,6 +69,13 @@ class SampleInbox : public eprosima::fastdds::dds::DataReaderListener {
     return entries_.size();
   }
 
+  /// Forgets every sample taken so far (a long run keeps its memory bounded).
+  void clear() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    entries_.clear();
+    keys_.clear();
+  }
+
   /// A copy of the samples from index `from` on (arrival order).
   std::vector<Entry> entries(std::size_t from = 0) const {
     std::lock_guard<std::mutex> lock(mutex_);

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   lanegeo::cli::addEchoCommand(app);
   lanegeo::cli::addStatusCommand(app);
   lanegeo::cli::addBenchDdsCommand(app);
+  lanegeo::cli::addBenchSoakCommand(app);
 #endif
   try {
     app.parse(argc, argv);

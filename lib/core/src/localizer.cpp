@@ -41,6 +41,7 @@ void Localizer::reset() {
   end_runs_.clear();
   machine_.reset();
   has_last_ = false;
+  jump_frames_ = 0;
   doubt_since_stamp_ = 0.0;
   warm_frames_left_ = 0;
   frames_since_attempt_ = config_.reacquisition.period_frames;  // first attempt at once
@@ -162,9 +163,34 @@ SearchArea Localizer::searchArea(double s) const {
           std::max(tuned.yaw_rad, handover.yaw_rad)};
 }
 
+bool Localizer::priorJumpStayed(const Frame& f) {
+  const double lim = config_.input.max_abs_coordinate_m;
+  const bool jumped = has_last_ && f.prior.isFinite() && std::abs(f.prior.x) <= lim && std::abs(f.prior.y) <= lim &&
+                      (f.prior.translation() - last_prior_.translation()).norm() > config_.input.max_prior_jump_m;
+  if (!jumped) {
+    jump_frames_ = 0;
+    return false;
+  }
+  const bool stays = jump_frames_ > 0 &&
+                     (f.prior.translation() - jump_prior_.translation()).norm() <= config_.input.max_prior_jump_m;
+  jump_frames_ = stays ? jump_frames_ + 1 : 1;
+  jump_prior_ = f.prior;
+  return jump_frames_ >= config_.input.prior_jump_restart_frames;
+}
+
 void Localizer::processFrame(const Frame& f, Estimate& e) {
   auto t = Clock::now();
-  if (!validate(f, e)) return;  // skipped: nothing of the track changes
+  std::string restart_note;
+  if (!validate(f, e)) {
+    if (!priorJumpStayed(f)) return;  // skipped: nothing of the track changes
+    restart_note = "prior jumped " + std::to_string((f.prior.translation() - last_prior_.translation()).norm()) +
+                   " m and stayed for " + std::to_string(jump_frames_) + " frames: track restarted from the prior";
+    reset();
+    e = Estimate{};
+    e.stamp = f.stamp;
+    if (!validate(f, e)) return;
+  }
+  jump_frames_ = 0;
   e.frame_used = true;
   Step s;
   s.stamp = f.stamp;
@@ -199,6 +225,7 @@ void Localizer::processFrame(const Frame& f, Estimate& e) {
   solveWindow(f, s, e);
   // 7 state machine and report
   report(s, e);
+  if (!restart_note.empty()) e.reason = restart_note + "; " + e.reason;
 }
 
 void Localizer::report(const Step& s, Estimate& e) {

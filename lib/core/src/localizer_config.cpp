@@ -137,6 +137,7 @@ void validateStateAndInput(const StateConfig& s, const InputConfig& in) {
   require(finitePos(in.max_detection_range_m), "input.max_detection_range_m", "must be > 0");
   require(finitePos(in.max_abs_coordinate_m), "input.max_abs_coordinate_m", "must be > 0");
   require(finitePos(in.max_prior_jump_m), "input.max_prior_jump_m", "must be > 0");
+  require(in.prior_jump_restart_frames >= 1, "input.prior_jump_restart_frames", "must be >= 1");
   require(finiteNonNeg(in.min_segment_m), "input.min_segment_m", "must be >= 0");
   require(finitePos(in.local_map_max_radius_m), "input.local_map_max_radius_m", "must be > 0");
 }

@@ -137,6 +137,7 @@ void visitLocalizerFields(core::LocalizerConfig& c, Visitor&& v) {
   v("input.min_segment_m", c.input.min_segment_m);
   v("input.local_map_max_radius_m", c.input.local_map_max_radius_m);
   v("input.max_prior_jump_m", c.input.max_prior_jump_m);
+  v("input.prior_jump_restart_frames", c.input.prior_jump_restart_frames);
   v("input.use_marking_type", c.input.use_marking_type);
 }
 

@@ -60,3 +60,7 @@ add_dependencies(test_service_markers ${service_test_deps})
 lanegeo_add_gtest(NAME test_service_wire_loss SOURCES test_service_wire_loss.cpp
                   LIBS lanegeo_service_test_support lanegeo_eval LABELS integration TIMEOUT 300)
 add_dependencies(test_service_wire_loss ${service_test_deps})
+# Issue 12: `lanegeo bench soak` in short (1500 frames, ~20 s); the long run is `make soak`.
+lanegeo_add_gtest(NAME test_bench_soak SOURCES test_bench_soak.cpp
+                  LIBS lanegeo_service_test_support LABELS integration TIMEOUT 300)
+add_dependencies(test_bench_soak ${service_test_deps})

@@ -119,6 +119,7 @@ const BrokenField kBroken[] = {
   {"input.max_detection_range_m", [](LocalizerConfig& c) { c.input.max_detection_range_m = 0.0; }},
   {"input.max_abs_coordinate_m", [](LocalizerConfig& c) { c.input.max_abs_coordinate_m = kInf; }},
   {"input.max_prior_jump_m", [](LocalizerConfig& c) { c.input.max_prior_jump_m = -1.0; }},
+  {"input.prior_jump_restart_frames", [](LocalizerConfig& c) { c.input.prior_jump_restart_frames = 0; }},
   {"input.min_segment_m", [](LocalizerConfig& c) { c.input.min_segment_m = kNan; }},
   {"input.local_map_max_radius_m", [](LocalizerConfig& c) { c.input.local_map_max_radius_m = 0.0; }},
 };

@@ -162,6 +162,50 @@ TEST_F(LocalizerBadInput, PriorJumpIsSkipped) {
   expectRecovers();
 }
 
+TEST_F(LocalizerBadInput, PriorJumpThatStaysRestartsTheTrackAtItsThirdFrame) {
+  // The prior re-fixes 600 m further down the road and stays there (the road is straight,
+  // so the detections there match the map as well): frames 1 and 2 are skipped, the 3rd
+  // (input.prior_jump_restart_frames) restarts the track from its prior, and it localizes.
+  x_ += 600.0;
+  for (int k = 0; k < 2; ++k) {
+    stamp_ += 0.1;
+    x_ += 1.0;
+    const Estimate skipped = loc_.process(frameAt(x_));
+    EXPECT_EQ(skipped.status, FrameStatus::InvalidPrior) << k;
+    EXPECT_FALSE(skipped.frame_used);
+  }
+  stamp_ += 0.1;
+  x_ += 1.0;
+  const Estimate restarted = loc_.process(frameAt(x_));
+  EXPECT_TRUE(restarted.frame_used) << restarted.reason;
+  EXPECT_NE(restarted.reason.find("track restarted"), std::string::npos) << restarted.reason;
+  for (int k = 0; k < 10; ++k) good();  // on the road again: |y| < 5 cm, |x - x_| < 10 cm
+}
+
+TEST_F(LocalizerBadInput, PriorJumpsThatDoNotStayNeverRestart) {
+  // Two frames far away, then back: the run of jumped frames ends, the track goes on.
+  for (int k = 0; k < 2; ++k) {
+    Frame f;
+    f.stamp = stamp_ + 0.05 + 0.01 * k;
+    f.prior = Pose2{50000.0, 50000.0, 0.0};
+    EXPECT_EQ(loc_.process(f).status, FrameStatus::InvalidPrior);
+  }
+  stamp_ += 0.05;
+  expectRecovers();
+}
+
+TEST_F(LocalizerBadInput, PriorJumpsFarFromEachOtherNeverRestart) {
+  // Three far-away frames that are not near each other (a glitching prior): skipped each.
+  for (int k = 0; k < 3; ++k) {
+    Frame f;  // no detections: the fixture's noise draws stay those of the other tests
+    f.stamp = stamp_ + 0.05 + 0.01 * k;
+    f.prior = Pose2{5000.0 * (k + 1), 0.0, 0.0};
+    EXPECT_EQ(loc_.process(f).status, FrameStatus::InvalidPrior) << k;
+  }
+  stamp_ += 0.05;
+  expectRecovers();
+}
+
 TEST_F(LocalizerBadInput, PoseOutsideTheMapIsPredictOnly) {
   loc_.setMap(LaneMap::build(test::straightRoad(5000.0, 6000.0)));  // no marking near us
   stamp_ += 0.1;

@@ -125,6 +125,9 @@ class Localizer {
   };
   void processFrame(const Frame& frame, Estimate& e);
   bool validate(const Frame& frame, Estimate& e) const;
+  /// After validate() refused `frame` for a prior jump: whether the jump has now stayed for
+  /// input.prior_jump_restart_frames frames (then the caller restarts the track).
+  bool priorJumpStayed(const Frame& frame);
   Detections prepareDetections(const Frame& frame, Estimate& e) const;
   void reacquireIfDue(const Frame& frame, Step& s, Estimate& e);
   SearchArea searchArea(double s) const;
@@ -150,6 +153,10 @@ class Localizer {
   bool has_last_ = false;
   double last_stamp_ = 0.0;
   Pose2 last_prior_;
+  // Frames in a row whose prior jumped beyond input.max_prior_jump_m and stayed (the last
+  // of them: jump_prior_); at input.prior_jump_restart_frames the track restarts.
+  std::size_t jump_frames_ = 0;
+  Pose2 jump_prior_;
   Pose2 last_estimate_;
   double doubt_since_stamp_ = 0.0;       // stamp at which the state left TRACKING
   std::size_t frames_since_attempt_;      // frames since the last re-acquisition attempt

@@ -44,6 +44,10 @@ struct InputConfig {
   double max_detection_range_m = 80.0;         // detection points farther away are dropped
   double max_abs_coordinate_m = 1.0e7;         // |prior x|, |prior y| above: absurd (m)
   double max_prior_jump_m = 100.0;             // prior moved more since the last frame: skipped (m)
+  // ... unless it stays there: this many frames in a row beyond max_prior_jump_m of the last
+  // frame used, each within it of the one before (a GNSS re-fix, not a glitch), restart the
+  // track from the new prior at the last of them.
+  std::size_t prior_jump_restart_frames = 3;
   double min_segment_m = 0.01;                 // closer consecutive points are duplicates (m)
   double local_map_max_radius_m = 120.0;       // cap of the local-map query radius (m)
   bool use_marking_type = true;                // false: detection types are treated as Unknown

@@ -6,7 +6,7 @@ JOBS ?= 2
 BUILD_TYPE ?= Release
 CMAKE_FLAGS ?=
 
-.PHONY: paper-tables all deps configure build demo test test-targets san-configure test-asan fuzz-build fuzz fuzz-smoke clean
+.PHONY: paper-tables all deps configure build demo test test-targets test-netns san-configure test-asan fuzz-build fuzz fuzz-smoke clean
 
 all: build
 
@@ -30,6 +30,10 @@ test: build
 
 test-targets: build
 	cd $(BUILD_DIR) && ctest --output-on-failure -L targets
+
+# The fleet across network-namespace hosts (tests/netns/fleet-hosts.sh; also in `make test`).
+test-netns: build
+	cd $(BUILD_DIR) && ctest --output-on-failure -L netns
 
 # The paper's comparison over many seeds (issue 14): every preset on four generated drives
 # in both map styles, seeds 1-10, each cut to 1 km; writes paper/paper_tables.md in the

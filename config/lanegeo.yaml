@@ -61,6 +61,9 @@ service:
                                  # vehicle is served by one live shard (rendezvous hashing of its name)
     shard_lease_s: 1.0           # s, liveliness lease of the shard's announcement on lanegeo/fleet/shards:
                                  # a shard silent this long is dead, its vehicles go to the others
+    join_grace_s: 2.0            # s, a starting shard serves no vehicle until it has seen another shard and
+                                 # the live set stayed the same for a quarter of this, or for at most this
+                                 # long (alone): it would otherwise serve the others' vehicles twice
     snapshot_period_s: 1.0       # s, each served vehicle's track on lanegeo/fleet/state (TRANSIENT_LOCAL)
     warm_start_max_age_s: 10.0   # s, a vehicle taken over warm-starts from a snapshot at most this old
                                  # (detection stamps); older or none: cold start (INITIALIZING)

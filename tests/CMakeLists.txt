@@ -7,3 +7,12 @@ endif()
 if(LANEGEO_BUILD_BENCHMARKS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)
 endif()
+# A fleet across network-namespace "hosts" (a discovery server, two shards, a load generator
+# joined by veths on a private bridge inside one outer `unshare -n`): kill -9 of a shard and
+# its rejoin (~35 s). Skipped (77) where no network namespace can be made.
+if(TARGET lanegeo-service AND TARGET lanegeo)
+  add_test(NAME fleet_hosts_netns
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/netns/fleet-hosts.sh ${CMAKE_BINARY_DIR})
+  set_tests_properties(fleet_hosts_netns PROPERTIES LABELS "integration;netns" TIMEOUT 360
+                       SKIP_RETURN_CODE 77)
+endif()

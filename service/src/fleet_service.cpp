@@ -59,6 +59,7 @@ FleetService::~FleetService() {
 std::string FleetService::mapSummary() const { return describeMap(maps_.current()); }
 
 void FleetService::start() {
+  started_ = live_changed_ = Clock::now();
   running_ = true;
   scheduler_.start();
   housekeeping_ = std::thread([this] { housekeepingLoop(); });

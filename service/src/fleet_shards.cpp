@@ -18,7 +18,26 @@ constexpr std::size_t kSnapshotsPerServed = 8;
 
 }  // namespace
 
+bool FleetService::joined() {
+  if (joined_) return true;
+  // A shard that has just started sees only itself until the live shards' announcements
+  // arrive (through a discovery server: about a second). Claiming every vehicle meanwhile
+  // would serve the others' vehicles twice until then. It waits until it has seen another
+  // shard and the live set has not changed for a quarter of join_grace_s, or join_grace_s.
+  const auto now = std::chrono::steady_clock::now();
+  const std::uint64_t generation = shards_.generation();
+  if (generation != live_generation_) {
+    live_generation_ = generation;
+    live_changed_ = now;
+  }
+  const auto grace = std::chrono::duration<double>(config_.fleet.join_grace_s);
+  const bool settled = shards_.live().size() > 1 && now - live_changed_ >= grace / 4;
+  joined_ = settled || now - started_ >= grace;
+  return joined_;
+}
+
 void FleetService::rebalance() {
+  if (!joined()) return;
   std::set<std::string> served;
   {
     std::shared_lock<std::shared_mutex> lock(vehicles_mutex_);

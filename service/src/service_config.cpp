@@ -208,6 +208,7 @@ void readService(Section s, ServiceConfig& c) {
     return std::string();
   });
   f.get<double>("shard_lease_s", c.fleet.shard_lease_s, positive);
+  f.get<double>("join_grace_s", c.fleet.join_grace_s, nonNegative);
   f.get<double>("snapshot_period_s", c.fleet.snapshot_period_s, positive);
   f.get<double>("warm_start_max_age_s", c.fleet.warm_start_max_age_s, nonNegative);
   f.finish();

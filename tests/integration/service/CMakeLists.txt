@@ -32,8 +32,12 @@ target_compile_definitions(test_fleet_replay PRIVATE
 # (before, 6 of 19 runs passed; the causes and the fixes are in README.md, "Several shards").
 lanegeo_add_gtest(NAME test_fleet_shards_failover SOURCES test_fleet_shards.cpp
                   LIBS lanegeo_service_test_support lanegeo_service LABELS integration TIMEOUT 180)
+# A discovery server on 127.0.0.1 (fast-discovery-server, Debian fastdds-tools) and the
+# shipped discovery profiles; two shards, eight real-time vehicles, a third shard joins (~25 s).
+lanegeo_add_gtest(NAME test_fleet_join SOURCES test_fleet_join.cpp
+                  LIBS lanegeo_service_test_support lanegeo_service LABELS integration TIMEOUT 180)
 foreach(t test_service_replay test_service_load_map test_service_bad_samples test_fleet_replay
-          test_fleet_shards_failover)
+          test_fleet_shards_failover test_fleet_join)
   add_dependencies(${t} ${service_test_deps})
 endforeach()
 # Issue 15: /tf, initialpose and topic remapping over DDS (endpoints of its own, the client's

@@ -172,17 +172,19 @@ void writeServiceConfig(const std::string& path, const ServiceConfigSpec& s) {
 
 namespace {
 std::vector<std::string> serviceCommand(const std::string& config_path, std::uint32_t domain,
-                                        const std::vector<std::string>& extra_args) {
+                                        const std::vector<std::string>& extra_args, const std::string& profile) {
   std::vector<std::string> argv = {binDir() + "/lanegeo-service", "--config", config_path, "--domain",
-                                   std::to_string(domain), "--dds-profile", loopbackProfile()};
+                                   std::to_string(domain), "--dds-profile",
+                                   profile.empty() ? loopbackProfile() : profile};
   argv.insert(argv.end(), extra_args.begin(), extra_args.end());
   return argv;
 }
 }  // namespace
 
 ServiceUnderTest::ServiceUnderTest(const std::string& config_path, const std::string& work_dir,
-                                   std::uint32_t domain, const std::vector<std::string>& extra_args)
-    : process_(serviceCommand(config_path, domain, extra_args), work_dir + "/service.out",
+                                   std::uint32_t domain, const std::vector<std::string>& extra_args,
+                                   const std::string& profile)
+    : process_(serviceCommand(config_path, domain, extra_args, profile), work_dir + "/service.out",
                work_dir + "/service.err") {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
   while (std::chrono::steady_clock::now() < deadline && process_.running()) {
@@ -209,9 +211,9 @@ struct DiagnosticsMonitor::Impl {
   explicit Impl(const dds::ParticipantOptions& o) : participant(o) {}
 };
 
-DiagnosticsMonitor::DiagnosticsMonitor(std::uint32_t domain) {
+DiagnosticsMonitor::DiagnosticsMonitor(std::uint32_t domain, const std::string& profile) {
   dds::ParticipantOptions o;
-  o.profile_file = loopbackProfile();
+  o.profile_file = profile.empty() ? loopbackProfile() : profile;
   o.domain_id = domain;
   o.name = "lanegeo_test_diagnostics_monitor";
   impl_ = std::make_unique<Impl>(o);
@@ -271,6 +273,27 @@ std::vector<std::string> simulateFleetDatasets(const TempDir& tmp, int vehicles,
     datasets.push_back(ds);
   }
   return datasets;
+}
+
+std::vector<std::unique_ptr<ChildProcess>> startFleetReplays(const TempDir& tmp, const std::vector<std::string>& datasets,
+                                                             std::uint32_t domain, const FleetReplays& o) {
+  std::vector<std::unique_ptr<ChildProcess>> replays;
+  for (std::size_t k = 1; k <= datasets.size(); ++k) {
+    const std::string car = "car" + std::to_string(k);
+    replays.push_back(std::make_unique<ChildProcess>(
+        std::vector<std::string>{binDir() + "/lanegeo", "replay", datasets[k - 1], "--namespace", car, "--rate", o.rate,
+                                 "--max-frames", std::to_string(o.frames), "--record", tmp / (car + ".tum"),
+                                 "--timeout-ms", std::to_string(o.timeout_ms), "--discovery-timeout-ms",
+                                 std::to_string(o.discovery_timeout_ms), "--domain", std::to_string(domain),
+                                 "--dds-profile", o.profile.empty() ? loopbackProfile() : o.profile},
+        tmp / (car + ".out"), tmp / (car + ".err")));
+  }
+  return replays;
+}
+
+std::string fleetShardYaml(const std::string& shard_id) {
+  return "  workers: 1\n  fleet:\n    enabled: true\n    pattern: \"car[0-9]+\"\n    shard_id: " + shard_id +
+         "\n    shard_lease_s: 1.0\n    snapshot_period_s: 1.0\n";
 }
 
 std::string simulateServedDataset(const TempDir& tmp, const std::string& scenario,

@@ -89,13 +89,14 @@ struct ServiceConfigSpec {
 };
 void writeServiceConfig(const std::string& path, const ServiceConfigSpec& spec);
 
-/// build/bin/lanegeo-service on the loopback profile and the test domain, started and
-/// waited for (its "running" line, at most 20 s).
+/// build/bin/lanegeo-service on the loopback profile (or `profile`) and the test domain,
+/// started and waited for (its "running" line, at most 20 s).
 class ServiceUnderTest {
  public:
-  /// `extra_args` are appended to the command line (--remap ...).
+  /// `extra_args` are appended to the command line (--remap ...); `profile` "" = loopback.
   ServiceUnderTest(const std::string& config_path, const std::string& work_dir,
-                   std::uint32_t domain = serviceTestDomain(), const std::vector<std::string>& extra_args = {});
+                   std::uint32_t domain = serviceTestDomain(), const std::vector<std::string>& extra_args = {},
+                   const std::string& profile = "");
   bool started() const { return started_; }
   ChildProcess& process() { return process_; }
   std::string log() const { return process_.readStderr(); }
@@ -127,7 +128,8 @@ std::map<std::string, std::string> waitForDiagnostics(std::uint32_t domain, Pred
 /// the last one read (empty when none).
 class DiagnosticsMonitor {
  public:
-  explicit DiagnosticsMonitor(std::uint32_t domain);
+  /// `profile` "" = loopbackProfile().
+  explicit DiagnosticsMonitor(std::uint32_t domain, const std::string& profile = "");
   ~DiagnosticsMonitor();
   DiagnosticsMonitor(const DiagnosticsMonitor&) = delete;
   DiagnosticsMonitor& operator=(const DiagnosticsMonitor&) = delete;
@@ -155,6 +157,20 @@ void simulateDataset(const std::string& scenario, std::uint64_t seed, const std:
 /// drives of `km` over its map (seeds 1..vehicles) as `tmp`/car1, car2, ...; every dataset
 /// carries the same map. Returns the datasets' directories. Throws when `lanegeo sim` fails.
 std::vector<std::string> simulateFleetDatasets(const TempDir& tmp, int vehicles, double km);
+
+/// `lanegeo replay` of each of `datasets` as vehicle car1, car2, ... (one child process each,
+/// poses recorded to `tmp`/carK.tum, output to carK.out / carK.err), on `profile` ("" = loopback).
+struct FleetReplays {
+  std::string rate = "1";  // --rate: 1 = real time, max = closed loop
+  int frames = 0;          // --max-frames
+  int timeout_ms = 3000, discovery_timeout_ms = 20000;
+  std::string profile;
+};
+std::vector<std::unique_ptr<ChildProcess>> startFleetReplays(const TempDir& tmp, const std::vector<std::string>& datasets,
+                                                             std::uint32_t domain, const FleetReplays& o);
+/// The `service:` lines of a --fleet shard of the fleet tests (one worker, vehicles carN,
+/// lease 1 s, snapshots 1 Hz).
+std::string fleetShardYaml(const std::string& shard_id);
 
 /// simulateDataset into `tmp`/ds, and `tmp`/lanegeo.yaml: a service config with that
 /// dataset's map as start-up map, `tmp` as the allowed dir and `extra_service_yaml` under

@@ -51,17 +51,12 @@ TEST(FleetReplay, EveryVehicleGetsTheTrajectoryOfItsOfflineRun) {
   ASSERT_TRUE(service.started()) << service.log();
 
   const auto start = std::chrono::steady_clock::now();
-  std::vector<std::unique_ptr<ChildProcess>> replays;
-  for (int k = 1; k <= kVehicles; ++k) {
-    const std::string car = "car" + std::to_string(k);
-    replays.push_back(std::make_unique<ChildProcess>(
-        std::vector<std::string>{binDir() + "/lanegeo", "replay", datasets[static_cast<std::size_t>(k - 1)],
-                                 "--namespace", car, "--rate", "max", "--max-frames",
-                                 std::to_string(kFramesPerVehicle), "--record", tmp / (car + ".tum"),
-                                 "--timeout-ms", "20000", "--discovery-timeout-ms", "30000", "--domain",
-                                 std::to_string(domain), "--dds-profile", loopbackProfile()},
-        tmp / (car + ".out"), tmp / (car + ".err")));
-  }
+  FleetReplays replay;
+  replay.rate = "max";
+  replay.frames = kFramesPerVehicle;
+  replay.timeout_ms = 20000;
+  replay.discovery_timeout_ms = 30000;
+  const auto replays = startFleetReplays(tmp, datasets, domain, replay);
   for (auto& r : replays) {
     const auto code = r->wait(std::chrono::seconds(120));
     ASSERT_EQ(code, std::optional<int>(0)) << r->readStdout() << r->readStderr() << service.log();

@@ -50,8 +50,7 @@ TEST(FleetShards, TwoShardsSplitTheVehiclesAndTheSurvivorTakesOverWarmAfterAKill
     ServiceConfigSpec spec;
     spec.startup_map = datasets[0] + "/map.osm";
     spec.allowed_dirs = {tmp.path()};
-    spec.extra_service_yaml = "  workers: 1\n  fleet:\n    enabled: true\n    pattern: \"car[0-9]+\"\n"
-                              "    shard_id: " + id + "\n    shard_lease_s: 1.0\n    snapshot_period_s: 1.0\n";
+    spec.extra_service_yaml = fleetShardYaml(id);
     writeServiceConfig(tmp / (id + ".yaml"), spec);
     shards.push_back(std::make_unique<ServiceUnderTest>(tmp / (id + ".yaml"), tmp.path(), domain));
     ASSERT_TRUE(shards.back()->started()) << shards.back()->log();
@@ -72,17 +71,9 @@ TEST(FleetShards, TwoShardsSplitTheVehiclesAndTheSurvivorTakesOverWarmAfterAKill
   ASSERT_GT(expected_count["shard-b"], 0U);
 
   const auto start = std::chrono::steady_clock::now();
-  std::vector<std::unique_ptr<ChildProcess>> replays;
-  for (int k = 1; k <= kVehicles; ++k) {
-    const std::string car = "car" + std::to_string(k);
-    replays.push_back(std::make_unique<ChildProcess>(
-        std::vector<std::string>{binDir() + "/lanegeo", "replay", datasets[static_cast<std::size_t>(k - 1)],
-                                 "--namespace", car, "--rate", "1", "--max-frames", std::to_string(kFrames),
-                                 "--record", tmp / (car + ".tum"), "--timeout-ms", "3000",
-                                 "--discovery-timeout-ms", "20000", "--domain", std::to_string(domain),
-                                 "--dds-profile", loopbackProfile()},
-        tmp / (car + ".out"), tmp / (car + ".err")));
-  }
+  FleetReplays replay;
+  replay.frames = kFrames;
+  const auto replays = startFleetReplays(tmp, datasets, domain, replay);
   // (b) the split while both run: each shard serves exactly its rendezvous share (read
   // until the kill is due: the replays' discovery takes a moment).
   const auto kill_at = start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(

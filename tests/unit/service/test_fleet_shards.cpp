@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <thread>
 
 #include "fake_fleet_edge.hpp"
 #include "lanegeo/core/prior_interpolation.hpp"
@@ -36,6 +37,7 @@ service::ServiceConfig shardConfig(const std::string& id) {
   c.fleet.enabled = true;
   c.fleet.shard_id = id;
   c.fleet.snapshot_period_s = 0.2;
+  c.fleet.join_grace_s = 0.0;  // claims at once (the join grace has a test of its own)
   c.diagnostics_period_s = 0.2;
   return c;
 }
@@ -90,6 +92,24 @@ TEST(FleetShards, ServesTheVehiclesItOwnsAsShardsComeAndGo) {
   EXPECT_EQ(a.fleet.liveShards(), (std::vector<std::string>{"shard-a"}));
   EXPECT_EQ(a.fleet.counters().vehicles_admitted, all.size() + (all.size() - mine3.size()));
   a.fleet.stop();
+}
+
+TEST(FleetShards, AStartingShardClaimsNoVehicleBeforeItKnowsTheLiveShards) {
+  service::ServiceConfig config = shardConfig("shard-c");
+  config.fleet.join_grace_s = 4.0;  // alone it would wait 4 s; another shard: 1 s of a stable live set
+  Shard c(config);
+  const auto all = cars(12);
+  for (const auto& v : all) c.edge->callbacks.on_vehicle_seen(v);
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  EXPECT_TRUE(c.fleet.vehicles().empty()) << "claimed vehicles before knowing the other shards";
+  c.edge->callbacks.on_shard_alive("shard-a");
+  c.edge->callbacks.on_shard_alive("shard-b");
+  const auto mine = ownedBy("shard-c", all, {"shard-a", "shard-b", "shard-c"});
+  ASSERT_FALSE(mine.empty());
+  ASSERT_TRUE(eventually([&] { return c.fleet.vehicles() == mine; }));
+  EXPECT_EQ(c.fleet.counters().vehicles_admitted, mine.size()) << "only its own, never the others'";
+  EXPECT_EQ(c.fleet.counters().vehicles_handed_over, 0U);
+  c.fleet.stop();
 }
 
 TEST(FleetShards, GainedVehicleWarmStartsFromTheOtherShardsSnapshot) {

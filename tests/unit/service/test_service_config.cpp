@@ -87,12 +87,13 @@ TEST_F(ServiceConfigTest, FleetSectionIsOffByDefaultAndChecked) {
   EXPECT_EQ(d.fleet.idle_timeout_s, 30.0);
   EXPECT_EQ(d.fleet.shard_id, "");
   EXPECT_EQ(d.fleet.shard_lease_s, 1.0);
+  EXPECT_EQ(d.fleet.join_grace_s, 2.0);
   EXPECT_EQ(d.fleet.snapshot_period_s, 1.0);
   EXPECT_EQ(d.fleet.warm_start_max_age_s, 10.0);
   const auto c = lanegeo::service::loadServiceConfig(write(
       "service:\n  workers: 3\n  fleet:\n    enabled: true\n    vehicles: [car1, /car2]\n"
       "    pattern: \"car[0-9]+\"\n    max_vehicles: 50\n    idle_timeout_s: 5\n    shard_id: shard-a\n"
-      "    shard_lease_s: 0.5\n    snapshot_period_s: 0.25\n    warm_start_max_age_s: 3\n"));
+      "    shard_lease_s: 0.5\n    join_grace_s: 0\n    snapshot_period_s: 0.25\n    warm_start_max_age_s: 3\n"));
   EXPECT_TRUE(c.fleet.enabled);
   EXPECT_EQ(c.workers, 3U);
   EXPECT_EQ(c.fleet.vehicles, (std::vector<std::string>{"car1", "/car2"}));
@@ -101,6 +102,7 @@ TEST_F(ServiceConfigTest, FleetSectionIsOffByDefaultAndChecked) {
   EXPECT_EQ(c.fleet.idle_timeout_s, 5.0);
   EXPECT_EQ(c.fleet.shard_id, "shard-a");
   EXPECT_EQ(c.fleet.shard_lease_s, 0.5);
+  EXPECT_EQ(c.fleet.join_grace_s, 0.0);
   EXPECT_EQ(c.fleet.snapshot_period_s, 0.25);
   EXPECT_EQ(c.fleet.warm_start_max_age_s, 3.0);
   std::string e = errorOf("service:\n  fleet:\n    pattern: \"car[\"\n");

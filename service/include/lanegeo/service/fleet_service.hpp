@@ -102,6 +102,8 @@ class FleetService {
   std::unique_ptr<Vehicle> removeVehicle(const std::string& ns);
   void retireIdle();
   // fleet_shards.cpp
+  /// False while a starting shard may not know the live shards yet (fleet.join_grace_s).
+  bool joined();
   void rebalance();
   void handOver(const std::string& ns);
   void publishSnapshots();
@@ -126,6 +128,10 @@ class FleetService {
   std::map<std::string, VehicleSnapshot> snapshots_;  // newest per vehicle, read from lanegeo/fleet/state
   MapRequestQueue requests_;
   std::atomic<bool> running_{false};
+  // The join (housekeeping thread only): start time, the live set's last change.
+  std::chrono::steady_clock::time_point started_{}, live_changed_{};
+  std::uint64_t live_generation_ = 0;
+  bool joined_ = false;
   std::unique_ptr<FleetEdge> edge_;  // destroyed (explicitly) before the sessions
   std::thread housekeeping_, map_thread_;
 };

@@ -45,6 +45,8 @@ struct FleetConfig {
   // Shards (several fleet processes split the vehicles; rendezvous.hpp, fleet_shards.hpp).
   std::string shard_id;                // this shard's id on lanegeo/fleet/shards ("" = <host>-<pid>)
   double shard_lease_s = 1.0;          // liveliness lease of a shard's announcement: silent this long = dead (s)
+  double join_grace_s = 2.0;           // a starting shard serves no vehicle until it has seen another shard
+                                       // (live set unchanged for a quarter of this) or this long (s)
   double snapshot_period_s = 1.0;      // each served vehicle's state on lanegeo/fleet/state this often (s)
   double warm_start_max_age_s = 10.0;  // a gained vehicle warm-starts from a snapshot at most this old,
                                        // in detection stamps at its first frame; else cold (s)

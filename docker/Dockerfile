@@ -39,12 +39,14 @@ RUN --mount=type=cache,target=/ccache,id=lanegeo-ccache,sharing=locked \
       -DLANEGEO_BUILD_TESTS=OFF -DLANEGEO_BUILD_BENCHMARKS=OFF \
  && cmake --build /src/build -j2 --target lanegeo-service lanegeo \
  && mkdir -p /out \
- && cp /src/build/bin/lanegeo-service /src/build/bin/lanegeo /out/ \
+ && cp /src/build/bin/lanegeo-service /src/build/bin/lanegeo /usr/bin/fast-discovery-server /out/ \
  && strip /out/lanegeo-service /out/lanegeo
 # The runtime list must be exactly the packages owning the libraries the binaries link.
 COPY docker/runtime-deps.sh docker/runtime-packages.txt /src/docker/
+# fast-discovery-server (Debian fastdds-tools, for a fleet's discovery server container)
+# links only libraries of that list as well: the check covers it.
 RUN sh /src/docker/runtime-deps.sh --check /src/docker/runtime-packages.txt \
-      /out/lanegeo-service /out/lanegeo
+      /out/lanegeo-service /out/lanegeo /out/fast-discovery-server
 
 FROM debian:bookworm AS runtime
 ENV DEBIAN_FRONTEND=noninteractive
@@ -64,7 +66,9 @@ RUN groupadd --system --gid 10001 lanegeo \
  && mkdir -p /maps /etc/lanegeo/fastdds \
  && chown lanegeo:lanegeo /maps
 
-COPY --from=builder /out/lanegeo-service /out/lanegeo /usr/local/bin/
+COPY --from=builder /out/lanegeo-service /out/lanegeo /out/fast-discovery-server /usr/local/bin/
+COPY docker/discovery-profile.sh /usr/local/bin/lanegeo-discovery-profile
+COPY docker/discovery-env.sh /usr/local/lib/lanegeo/discovery-env.sh
 COPY docker/entrypoint.sh /usr/local/bin/lanegeo-entrypoint
 COPY docker/healthcheck.sh /usr/local/bin/lanegeo-healthcheck
 COPY docker/demo.sh /usr/local/bin/lanegeo-demo
@@ -73,7 +77,7 @@ COPY docker/demo.sh /usr/local/bin/lanegeo-demo
 COPY config/ /etc/lanegeo/
 COPY docker/fastdds/ /etc/lanegeo/fastdds/
 # Fail the build here, not at start-up, if a library is missing.
-RUN ! ldd /usr/local/bin/lanegeo-service /usr/local/bin/lanegeo | grep 'not found' \
+RUN ! ldd /usr/local/bin/lanegeo-service /usr/local/bin/lanegeo /usr/local/bin/fast-discovery-server | grep 'not found' \
  && lanegeo --help > /dev/null
 
 # Maps are mounted read-only at /maps, the directory config/lanegeo.yaml allows load_map

@@ -89,12 +89,10 @@ for h in ds shard-a shard-b load; do
 done
 echo "fleet-hosts: outer namespace: $outer; hosts ds shard-a shard-b load on 10.77.0.0/24"
 
-# Per-host profiles: the server locator -> ds's address, every other 127.0.0.1 -> the host's.
+# Per-host profiles (docker/discovery-profile.sh): the server locator -> ds's address, every
+# other 127.0.0.1 -> the host's.
 profile() {  # HOST FILE
-  addr=$(cat "$work/$1.addr")
-  sed -e 's|<address>127.0.0.1</address><port>11811</port>|<address>10.77.0.1</address><port>11811</port>|' \
-      -e "s|<address>127.0.0.1</address>|<address>$addr</address>|g" \
-      "$src/config/fastdds/$2" > "$work/$1.xml"
+  sh "$src/docker/discovery-profile.sh" "$src/config/fastdds/$2" 10.77.0.1:11811 "$(cat "$work/$1.addr")" > "$work/$1.xml"
 }
 sed 's|127.0.0.1|10.77.0.1|g' "$src/config/fastdds/discovery-server.xml" > "$work/ds.xml"
 profile shard-a discovery-super-client.xml

@@ -28,7 +28,8 @@
 # - Discovery: SIMPLE (multicast 239.255.0.1) on the user-defined bridge network "dds"
 #   below; every container on that network sees every other. Where multicast is not
 #   allowed (Kubernetes, several hosts), run a discovery server (README "Deploy":
-#   `fastdds discovery -i 0` and ROS_DISCOVERY_SERVER=<host>:11811 on every participant).
+#   `fastdds discovery -i 0` and ROS_DISCOVERY_SERVER=<host>:11811 on every participant; a
+#   --fleet shard needs a super-client profile instead: docker/compose.fleet.yaml).
 # - ROS_DOMAIN_ID: one value for the service, the demo and your ROS 2 nodes (0 unless you
 #   set it); different domains do not see each other. lanegeo-service and the health
 #   check take it from the environment (docker/entrypoint.sh, docker/healthcheck.sh).

@@ -4,7 +4,7 @@
   discovery server (`fastdds discovery`, Debian fastdds-tools) instead of every participant
   announcing itself to every other. For a fleet: the vehicles, replays and ROS 2 nodes use
   this file; the shards use discovery-super-client.xml (same transport, SUPER_CLIENT);
-  the server runs with discovery-server.xml. README "Deploy", "Many vehicles or hosts".
+  the server runs with discovery-server.xml. README "Deploy", "A fleet: discovery server, shards, hosts".
 
   As shipped, everything is on 127.0.0.1 (server 127.0.0.1:11811), like loopback.xml:
   - One UDPv4 transport restricted to 127.0.0.1; the builtin transports (UDPv4 on every
@@ -13,7 +13,7 @@
     is what `fastdds discovery -i 0` uses (server id 0; the third byte is the id), the
     locator is the server's -l address and -p port. A server elsewhere: change the address
     in RemoteServer and the three 127.0.0.1 of this host (whitelist, unicast locators) to the
-    interface that reaches it (tests/netns/fleet-hosts.sh writes such files per host).
+    interface that reaches it: docker/discovery-profile.sh writes such a copy per host.
   - A CLIENT learns only the endpoints on topics it uses itself (the server's topic filter,
     Discovery Server v2): enough for a vehicle, not for a shard, which must see every
     vehicle's lane_markings writer before it has a reader on it.

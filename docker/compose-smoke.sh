@@ -36,31 +36,12 @@ if [ "${LANEGEO_COMPOSE_IN_NETNS:-}" != 1 ]; then
 fi
 ip link set lo up
 
-hard_nofile=$(ulimit -Hn); hard_nproc=$(ulimit -Hu)
-pid_max=$(cat /proc/sys/kernel/pid_max 2>/dev/null || echo 32768)
-[ "$hard_nofile" = unlimited ] && hard_nofile=1048576
-if [ "$hard_nproc" = unlimited ] || [ "$hard_nproc" -gt "$pid_max" ]; then hard_nproc=$pid_max; fi
-project="lanegeo-compose-$$"
+compose_file=compose.yaml project_stem=lanegeo-compose extra_run_args="--health-interval disable"
+. "$root/docker/compose-common.sh"
 service="${project}_lanegeo_1"
-P=(podman --runtime runc --cgroup-manager cgroupfs --events-backend file)
-PC=(podman-compose -p "$project" -f "$root/docker/compose.yaml"
-    --podman-args "--runtime runc --cgroup-manager cgroupfs --events-backend file"
-    --podman-run-args "--ulimit nofile=$hard_nofile:$hard_nofile --ulimit nproc=$hard_nproc:$hard_nproc --health-interval disable")
-export LANEGEO_IMAGE="$image" ROS_DOMAIN_ID=$(( 100 + $$ % 100 ))
 
-cleanup() {
-  "${PC[@]}" down -t 20 > "$cache/compose-down.log" 2>&1 || true
-  "${P[@]}" rm -f -t 0 "$service" > /dev/null 2>&1 || true
-  "${P[@]}" network rm -f lanegeo_dds > /dev/null 2>&1 || true
-  "${P[@]}" volume rm -f "${project}_maps" > /dev/null 2>&1 || true
-}
+cleanup() { compose_cleanup compose-down.log lanegeo_dds "$service"; }
 trap cleanup EXIT
-interfaces() { ip -o link show | awk -F': ' '{ sub(/@.*/, "", $2); print $2 }' | tr '\n' ' '; }
-check_interfaces() {  # lo, podman's bridges and the containers' veths only
-  for i in $(interfaces); do
-    case "$i" in lo|cni-podman*|podman*|veth*) ;; *) die "unexpected interface '$i' in the namespace" ;; esac
-  done
-}
 service_logs() { say "--- lanegeo-service log ---"; "${P[@]}" logs "$service" 2>&1 | tail -n 40 || true; }
 
 say "interfaces before: $(interfaces)"

@@ -8,14 +8,19 @@
 #   docker compose -f docker/compose.fleet.yaml up -d --build
 #   docker compose -f docker/compose.fleet.yaml logs -f shard-a shard-b
 #   docker compose -f docker/compose.fleet.yaml down
-# podman-compose 1.0.3 (Debian 12; ignores `name`):
-#   LANEGEO_IMAGE=localhost/lanegeo podman-compose -p lanegeo-fleet -f docker/compose.fleet.yaml up -d --no-build
+# podman-compose 1.0.3 (Debian 12; ignores `name`; its CNI bridge resolves no container
+# names, so the shards get the server's address; dict-form `networks:` with ipv4_address
+# is not supported by 1.0.3):
+#   export LANEGEO_IMAGE=localhost/lanegeo
+#   podman-compose -p lanegeo-fleet -f docker/compose.fleet.yaml up -d --no-build discovery
+#   export LANEGEO_DISCOVERY_ADDRESS=$(podman inspect -f '{{range .NetworkSettings.Networks}}{{.IPAddress}}{{end}}' lanegeo-fleet_discovery_1)
+#   podman-compose -p lanegeo-fleet -f docker/compose.fleet.yaml up -d --no-build shard-a shard-b
 #   podman-compose -p lanegeo-fleet -f docker/compose.fleet.yaml down -t 20
 #
 # Discovery: no multicast. `discovery` runs fast-discovery-server (Debian fastdds-tools,
 # copied into the image) as server 0 on port 11811. The shards get
-# LANEGEO_DISCOVERY_SERVER=discovery:11811: the entry point (docker/discovery-env.sh)
-# resolves the name and writes /etc/lanegeo/fastdds/discovery-super-client.xml with the
+# LANEGEO_DISCOVERY_SERVER=discovery:11811 (or LANEGEO_DISCOVERY_ADDRESS:11811): the entry
+# point (docker/discovery-env.sh) resolves it and writes /etc/lanegeo/fastdds/discovery-super-client.xml with the
 # server's and the container's addresses (UDPv4 on that interface, no shared memory).
 # A shard must be a SUPER_CLIENT: it finds vehicles by their lane_markings writers, on
 # topics it has no reader on yet, and a plain client only learns endpoints of its own
@@ -24,7 +29,8 @@
 # Vehicles and ROS 2 tools: on this network (networks: [lanegeo_fleet], external) with
 # ROS_DISCOVERY_SERVER=<discovery's address>:11811 (a SIMPLE profile such as
 # container-udp.xml becomes a client of it), or the lanegeo image with
-# LANEGEO_DISCOVERY_SERVER=discovery:11811 and LANEGEO_DISCOVERY_ROLE=client. Tools that list
+# LANEGEO_DISCOVERY_SERVER=<discovery's address>:11811 and LANEGEO_DISCOVERY_ROLE=client
+# (docker/compose-fleet-smoke.sh runs such a vehicle container). Tools that list
 # every topic (ros2 topic list) must be super clients: a discovery-super-client.xml profile.
 #
 # Maps: every shard loads the same map (maps.startup in the config, or `lanegeo load-map`
@@ -68,7 +74,9 @@ services:
     <<: *shard
     environment: &shard-environment
       ROS_DOMAIN_ID: ${ROS_DOMAIN_ID:-0}
-      LANEGEO_DISCOVERY_SERVER: discovery:11811
+      # Docker's network resolves the service name; podman's CNI bridge (Debian 12, no dnsname
+      # plugin) does not: start `discovery` first and pass its address (see the top).
+      LANEGEO_DISCOVERY_SERVER: ${LANEGEO_DISCOVERY_ADDRESS:-discovery}:11811
       LANEGEO_DISCOVERY_ROLE: super-client
   shard-b:
     <<: *shard

@@ -11,7 +11,9 @@
 #      the demo: lanegeo-service in one container, health check, `lanegeo replay` of the
 #      town-rural scenario from another, ATE checked against the demo's bound, clean stop
 #   5. podman: docker/compose.yaml as shipped, with podman-compose, inside a network
-#      namespace of its own (docker/compose-smoke.sh): service, health check, demo, stop
+#      namespace of its own (docker/compose-smoke.sh): service, health check, demo, stop;
+#      then docker/compose.fleet.yaml (docker/compose-fleet-smoke.sh): discovery server, two
+#      --fleet shards, six vehicles replayed through them
 # Exit 0 = passed, or skipped because no container can be started on this machine at all
 # (the reason is printed); any build or demo failure exits non-zero.
 # Environment: LANEGEO_IMAGE (default localhost/lanegeo:smoke), LANEGEO_ENGINE=docker|podman
@@ -198,7 +200,8 @@ service_logs
 
 # --- 5. the compose file ---------------------------------------------------------------
 # docker/compose.yaml as shipped, with podman-compose, in a network namespace of its own
-# (docker/compose-smoke.sh: service, health check, demo, SIGTERM).
+# (docker/compose-smoke.sh: service, health check, demo, SIGTERM), then
+# docker/compose.fleet.yaml the same way (docker/compose-fleet-smoke.sh).
 if [ "$engine" = podman ]; then
   command -v podman-compose >/dev/null 2>&1 || as_root env DEBIAN_FRONTEND=noninteractive \
       apt-get install -y -qq --no-install-recommends podman-compose ||
@@ -206,6 +209,12 @@ if [ "$engine" = podman ]; then
   tc=$(date +%s)
   bash "$root/docker/compose-smoke.sh" "$image" < /dev/null || die "docker/compose.yaml failed (docker/compose-smoke.sh)"
   say "compose file: passed in $(( $(date +%s) - tc )) s"
+  # The fleet variant: discovery server + two --fleet shards, a vehicle container replaying
+  # six drives through them (docker/compose-fleet-smoke.sh).
+  tc=$(date +%s)
+  bash "$root/docker/compose-fleet-smoke.sh" "$image" < /dev/null ||
+    die "docker/compose.fleet.yaml failed (docker/compose-fleet-smoke.sh)"
+  say "fleet compose file: passed in $(( $(date +%s) - tc )) s"
 else
   say "compose file: not run with Docker (docker/compose-smoke.sh drives podman-compose only)"
 fi

@@ -196,8 +196,9 @@ TEST(FleetJoin, AThirdShardBehindADiscoveryServerTakesOnlyItsShare) {
     std::size_t twice = 0;  // stamps from the new shard's first on that the old one also published
     for (const auto& [stamp, prefix] : poses) twice += prefix == old_writer && stamp >= first_new;
     EXPECT_LE(twice, 1U) << "served by both shards for more than one handover frame";
-    std::cout << ns << " moved: " << poses.size() << " poses seen, last of " << before[ns] << " at " << static_cast<double>(last_old) * 1e-9 << " s, first of shard-c at "
-              << static_cast<double>(first_new) * 1e-9 << " s, " << twice << " frame(s) served twice\n";
+    std::cout << ns << " moved: " << poses.size() << " poses seen, " << static_cast<double>(first_new - last_old) * 1e-9
+              << " s from the last pose of " << before[ns] << " to the first of shard-c, " << twice
+              << " frame(s) served twice\n";
   }
   EXPECT_EQ(newcomer.size(), 1U) << "the moved vehicles' new writer is one shard's";
   for (const auto& p : newcomer) EXPECT_FALSE(first_prefixes.count(p)) << "moved to an old shard";

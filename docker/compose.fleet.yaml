@@ -25,7 +25,7 @@
 # A shard must be a SUPER_CLIENT: it finds vehicles by their lane_markings writers, on
 # topics it has no reader on yet, and a plain client only learns endpoints of its own
 # topics. ROS_DISCOVERY_SERVER alone is not enough with Fast DDS 2.9 (it makes plain
-# clients, and ROS_SUPER_CLIENT exists only from Fast DDS 2.11).
+# clients, and ROS_SUPER_CLIENT is new in Fast DDS 2.11.3 per its release notes).
 # Vehicles and ROS 2 tools: on this network (networks: [lanegeo_fleet], external) with
 # ROS_DISCOVERY_SERVER=<discovery's address>:11811 (a SIMPLE profile such as
 # container-udp.xml becomes a client of it), or the lanegeo image with

@@ -5,7 +5,7 @@
 # a --fleet shard needs; client for a vehicle or any other participant) with the server's
 # address and this container's first address (hostname -I; LANEGEO_LOCAL_ADDRESS overrides).
 # Fast DDS 2.9 XML takes addresses only, so the name is resolved here (getent), and the
-# variable ROS_SUPER_CLIENT does not exist before Fast DDS 2.11 (README "Deploy").
+# variable ROS_SUPER_CLIENT is not honoured by Fast DDS 2.9 (README "Deploy").
 if [ -n "${LANEGEO_DISCOVERY_SERVER:-}" ]; then
   lanegeo_ds_host=${LANEGEO_DISCOVERY_SERVER%%:*}
   lanegeo_ds_port=11811

@@ -7,7 +7,7 @@
   discovery data of every participant and endpoint, not only of those on topics it uses.
   A shard needs that: it finds a vehicle by the vehicle's lane_markings writer
   (on_publisher_discovery) before it has any reader on that topic. With a plain CLIENT
-  profile a shard sees the other shards (lanegeo/fleet/* topics are its own) but no vehicle.
+  profile a shard found no vehicle (README "Deploy").
 -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>

@@ -59,14 +59,16 @@ ip link set br-fleet up
 host_pid() { cat "$work/$1.holder"; }
 on() { h=$1; shift; nsenter -t "$(host_pid "$h")" -n "$@"; }  # foreground only (in the
 # background $! would be a subshell's PID, not the command's)
-n=0
+outer_ns=$(readlink /proc/self/ns/net)
 for h in ds shard-a shard-b load; do
-  n=$((n + 1))
   unshare -n sleep 600 &   # holds the host's namespace; nsenter joins it
   echo $! > "$work/$h.holder"
   holders="$holders $!"
+  i=0  # until it is in a namespace of its own (else its veth end would stay out here)
+  until [ -e "/proc/$!/ns/net" ] && [ "$(readlink "/proc/$!/ns/net")" != "$outer_ns" ]; do
+    i=$((i + 1)); [ $i -lt 100 ] || fail "host $h: no network namespace"; sleep 0.05
+  done
 done
-sleep 0.2
 n=0
 for h in ds shard-a shard-b load; do
   n=$((n + 1))

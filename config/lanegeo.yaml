@@ -78,6 +78,13 @@ service:
 maps:
   allowed_dirs: [/maps]          # load_map paths must resolve (symlinks, ..) inside one of these
   max_file_mb: 200               # MB, larger map files are refused (PERMISSION_DENIED)
+  max_points: 4000000            # DA-LMR points (~4000 km of markings at 1 m, ~250 MB); a map with
+                                 # more is refused (INVALID_MAP_DATA) before it is built
+  max_requests_per_s: 2.0        # 1/s, load_map requests admitted per second (token bucket); more are
+                                 # answered UNDEFINED_FAILURE "refused: ..." and not loaded
+  request_burst: 5               # requests, admitted at once after a quiet spell (the bucket's size)
+  max_pending_loads: 2           # requests admitted and not yet answered when one arrives (maps load
+                                 # one at a time on the map thread); beyond: refused the same way
   untagged_ways_as_unknown: false  # OSM ways without tags count as markings of unknown type
   startup: ""                    # map loaded at start-up ("" = none: wait for load_map)
   projection:                    # lat/lon -> world metres, unless a request gives its own origin

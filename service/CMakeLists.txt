@@ -24,6 +24,7 @@ add_library(lanegeo_service STATIC
   src/frame_queue.cpp
   src/map_store.cpp
   src/map_requests.cpp
+  src/load_map_admission.cpp
   src/service_stats.cpp
   src/status_report.cpp
   src/markers.cpp

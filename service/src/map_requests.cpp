@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "lanegeo/service/load_map_admission.hpp"
+
 namespace lanegeo::service {
 
 namespace {
@@ -11,7 +13,11 @@ constexpr std::chrono::milliseconds kPollPeriod{100};  // stop-flag check
 void MapRequestQueue::push(const MapRequest& request, const RequestId& id) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    requests_.push_back({request, id});
+    if (requests_.size() >= kCapacity) {
+      dropped_++;
+      return;
+    }
+    requests_.push_back({request, id, std::chrono::steady_clock::now()});
   }
   cv_.notify_one();
 }
@@ -61,11 +67,27 @@ std::string describeMap(const std::shared_ptr<const LoadedMap>& m) {
 
 void mapLoop(MapRequestQueue& queue, const std::atomic<bool>& running, const ServiceConfig& config,
              MapStore& maps, ServiceStats& stats, const ReplySender& reply) {
+  LoadMapAdmission admission(config.maps);
+  const std::chrono::milliseconds wait(static_cast<long>(config.reply_wait_ms));
   while (running) {
     const auto pending = queue.pop(kPollPeriod);
+    const std::uint64_t dropped = queue.takeDropped();
+    stats.map_requests += dropped;
+    stats.map_requests_failed += dropped;
     if (!pending) continue;
+    const AdmissionDecision decision = admission.admit(pending->arrival);
+    if (decision.admission != Admission::Admitted) {
+      stats.map_requests++;
+      stats.map_requests_failed++;
+      MapReply refused;
+      refused.result = MapLoadResult::UndefinedFailure;
+      refused.message = decision.message;
+      reply(pending->id, refused, wait);
+      continue;
+    }
     const MapReply r = serveMapRequest(pending->request, config, maps, stats);
-    reply(pending->id, r, std::chrono::milliseconds(static_cast<long>(config.reply_wait_ms)));
+    reply(pending->id, r, wait);
+    admission.answered(LoadMapAdmission::Clock::now());
   }
 }
 

@@ -116,6 +116,14 @@ MapLoadOutcome loadMap(const MapRequest& request, const MapsConfig& maps,
   try {
     const io::MapData data = io::loadMap(path, options);
     if (data.markings.empty()) return fail(MapLoadResult::InvalidMapData, path + ": no lane markings");
+    // Refused before the DA-LMR points and their index are built (issue 12).
+    const std::size_t points = core::LaneMap::countPoints(data.markings, lane_map_config);
+    if (points > maps.max_points) {
+      return fail(MapLoadResult::InvalidMapData,
+                  path + ": " + std::to_string(data.markings.size()) + " markings would make " +
+                      std::to_string(points) + " DA-LMR points, above maps.max_points = " +
+                      std::to_string(maps.max_points));
+    }
     auto loaded = std::make_shared<LoadedMap>();
     loaded->map = core::LaneMap::build(data.markings, lane_map_config);
     loaded->path = path;

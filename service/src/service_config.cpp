@@ -228,6 +228,10 @@ void readService(Section s, ServiceConfig& c) {
 void readMaps(Section s, MapsConfig& m) {
   s.get<std::vector<std::string>>("allowed_dirs", m.allowed_dirs);
   s.get<double>("max_file_mb", m.max_file_mb, positive);
+  s.get<std::size_t>("max_points", m.max_points, atLeastOne);
+  s.get<double>("max_requests_per_s", m.max_requests_per_s, positive);
+  s.get<std::size_t>("request_burst", m.request_burst, atLeastOne);
+  s.get<std::size_t>("max_pending_loads", m.max_pending_loads, atLeastOne);
   s.get<bool>("untagged_ways_as_unknown", m.untagged_ways_as_unknown);
   s.get<std::string>("startup", m.startup);
   Section p = s.sub("projection");

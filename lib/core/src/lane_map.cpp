@@ -138,6 +138,17 @@ std::shared_ptr<const LaneMap> LaneMap::build(const std::vector<MapMarking>& mar
   return std::make_shared<const LaneMap>(markings, config);
 }
 
+std::size_t LaneMap::countPoints(const std::vector<MapMarking>& markings, const LaneMapConfig& config) {
+  std::size_t count = 0;
+  for (const MapMarking& m : markings) {
+    const CleanedPolyline clean = cleanPolyline(m.points, config.min_segment_m);
+    if (clean.points.size() < 2) continue;  // skipped by the constructor too
+    count += resamplePolyline(clean.points, config.dalmr.resample_step_m, config.max_points_per_marking)
+                 .size();
+  }
+  return count;
+}
+
 void LaneMap::radiusQuery(const Eigen::Vector2d& centre, double radius_m,
                           std::vector<std::uint32_t>& out) const {
   if (points_.empty() || !(radius_m > 0.0) || !centre.allFinite()) return;

@@ -4,6 +4,7 @@ if(NOT LANEGEO_WITH_DDS)
   return()
 endif()
 foreach(t odometry_buffer frame_queue map_store status_report service_config session_scheduler
+          load_map_admission
           rendezvous topic_names)
   lanegeo_add_gtest(NAME test_service_${t} SOURCES test_${t}.cpp LIBS lanegeo_service LABELS unit)
 endforeach()

@@ -78,6 +78,22 @@ TEST_F(MapStoreTest, EachFailureHasItsCode) {
   EXPECT_NE(big.message.find("max_file_mb"), std::string::npos) << big.message;
 }
 
+// Each ~10.0 m line resampled every 1 m: the samples at 0, 1, ..., 10 m (or 0..9 m and the
+// end point, should the projected length be a little under 10 m): 11 points, 22 in all.
+TEST_F(MapStoreTest, AMapOfMoreThanMaxPointsIsRefusedBeforeItIsBuilt) {
+  maps_.max_points = 22;
+  const auto fits = load((root_ / "maps" / "good.osm").string());
+  ASSERT_EQ(fits.result, MapLoadResult::Success) << fits.message;
+  EXPECT_EQ(fits.map->map->points().size(), 22U);
+  maps_.max_points = 21;
+  const auto over = load((root_ / "maps" / "good.osm").string());
+  EXPECT_EQ(over.result, MapLoadResult::InvalidMapData);
+  EXPECT_EQ(over.map, nullptr);
+  EXPECT_NE(over.message.find("2 markings would make 22 DA-LMR points, above maps.max_points = 21"),
+            std::string::npos)
+      << over.message;
+}
+
 TEST_F(MapStoreTest, NoAllowedDirectoryMeansNoLoading) {
   maps_.allowed_dirs.clear();
   EXPECT_EQ(load((root_ / "maps" / "good.osm").string()).result, MapLoadResult::PermissionDenied);

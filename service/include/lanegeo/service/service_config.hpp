@@ -30,6 +30,10 @@ struct DetectionsConfig {
 struct MapsConfig {
   std::vector<std::string> allowed_dirs;  // load_map paths must resolve inside one of these
   double max_file_mb = 200.0;             // larger map files are refused (MB)
+  std::size_t max_points = 4000000;       // DA-LMR points of a map; more: INVALID_MAP_DATA before it is built
+  double max_requests_per_s = 2.0;        // load_map requests admitted per second (token bucket rate, 1/s)
+  std::size_t request_burst = 5;          // requests admitted at once after a quiet spell (bucket size)
+  std::size_t max_pending_loads = 2;      // admitted requests unanswered at once (loads run one at a time)
   io::Projection projection;              // origin used unless a request gives its own
   bool untagged_ways_as_unknown = false;  // OSM ways without tags count as markings
   std::string startup;                    // map loaded at start-up ("" = none)

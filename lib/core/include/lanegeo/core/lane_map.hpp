@@ -73,6 +73,10 @@ class LaneMap {
 
   static std::shared_ptr<const LaneMap> build(const std::vector<MapMarking>& markings,
                                               const LaneMapConfig& config = {});
+  /// The number of DA-LMR points the map of `markings` would hold (points().size()), each
+  /// marking cleaned and resampled as the constructor does, one at a time, nothing kept and
+  /// no index built: a caller can refuse a map that is too large before building it.
+  static std::size_t countPoints(const std::vector<MapMarking>& markings, const LaneMapConfig& config = {});
 
   const LaneMapConfig& config() const { return config_; }
   const std::vector<DalmrPoint>& points() const { return points_; }

@@ -34,6 +34,24 @@ TEST(LaneMap, SkipsUnusableMarkingsWithWarnings) {
   EXPECT_NE(map->warnings()[0].find("marking 1"), std::string::npos);
 }
 
+// countPoints, by hand: a 10 m line gives 0, 1, ..., 10 m (11); a 2.7 m line 0, 1, 2 m and its
+// end (0.7 m > half a step: 4); markings of fewer than 2 usable points none; a 100 m line capped
+// at max_points_per_marking 5. Each equals what the built map holds.
+TEST(LaneMap, CountPointsIsWhatTheBuiltMapHolds) {
+  const std::vector<MapMarking> markings = {{1, MarkingType::Solid, {{0, 0}, {10, 0}}},
+                                            {2, MarkingType::Dashed, {{0, 5}, {2.7, 5}}},
+                                            {3, MarkingType::Solid, {{0, 0}, {NAN, 0}}},
+                                            {4, MarkingType::Solid, {{0, 9}, {0, 9}}}};
+  EXPECT_EQ(LaneMap::countPoints(markings), 15U);
+  EXPECT_EQ(LaneMap::build(markings)->points().size(), 15U);
+  LaneMapConfig capped;
+  capped.max_points_per_marking = 5;
+  const std::vector<MapMarking> long_line = {{5, MarkingType::Solid, {{0, 0}, {100, 0}}}};
+  EXPECT_EQ(LaneMap::countPoints(long_line, capped), 5U);
+  EXPECT_EQ(LaneMap::build(long_line, capped)->points().size(), 5U);
+  EXPECT_EQ(LaneMap::countPoints({}), 0U);
+}
+
 TEST(LaneMap, InvalidConfigThrowsNamingTheField) {
   LaneMapConfig cfg;
   cfg.dalmr.resample_step_m = 0.0;

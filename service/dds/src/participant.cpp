@@ -75,6 +75,7 @@ Participant::Participant(const ParticipantOptions& options,
   resolved.profile_file = profile_path_;
   fdds::DomainParticipantQos qos = loadParticipantQos(resolved);
   qos.name(options.name);
+  if (options.adjust_qos) options.adjust_qos(qos);
   participant_ = fdds::DomainParticipantFactory::get_instance()->create_participant(
       options.domain_id, qos, listener, mask);
   if (participant_ == nullptr) {

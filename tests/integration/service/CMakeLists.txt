@@ -52,3 +52,13 @@ lanegeo_add_gtest(NAME test_service_markers
 target_include_directories(test_service_markers PRIVATE ${PROJECT_SOURCE_DIR}/clients/src)
 target_link_libraries(test_service_markers PRIVATE CLI11::CLI11)
 add_dependencies(test_service_markers ${service_test_deps})
+# Issue 12: DDS Security (config/fastdds/secure.xml, config/security/make-keystore.sh),
+# keystores made in a temporary directory at test time.
+add_library(lanegeo_security_test_support STATIC security_support.cpp)
+target_link_libraries(lanegeo_security_test_support PUBLIC lanegeo_service_test_support)
+lanegeo_target_warnings(lanegeo_security_test_support)
+lanegeo_add_gtest(NAME test_dds_security SOURCES test_dds_security.cpp
+                  LIBS lanegeo_security_test_support LABELS integration TIMEOUT 120)
+lanegeo_add_gtest(NAME test_service_security SOURCES test_service_security.cpp
+                  LIBS lanegeo_security_test_support LABELS integration TIMEOUT 200)
+add_dependencies(test_service_security ${service_test_deps})

@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -174,7 +175,11 @@ namespace {
 std::vector<std::string> serviceCommand(const std::string& config_path, std::uint32_t domain,
                                         const std::vector<std::string>& extra_args) {
   std::vector<std::string> argv = {binDir() + "/lanegeo-service", "--config", config_path, "--domain",
-                                   std::to_string(domain), "--dds-profile", loopbackProfile()};
+                                   std::to_string(domain)};
+  // The loopback profile unless the test gives its own (the secure one).
+  if (std::find(extra_args.begin(), extra_args.end(), "--dds-profile") == extra_args.end()) {
+    argv.insert(argv.end(), {"--dds-profile", loopbackProfile()});
+  }
   argv.insert(argv.end(), extra_args.begin(), extra_args.end());
   return argv;
 }

@@ -93,7 +93,8 @@ void writeServiceConfig(const std::string& path, const ServiceConfigSpec& spec);
 /// waited for (its "running" line, at most 20 s).
 class ServiceUnderTest {
  public:
-  /// `extra_args` are appended to the command line (--remap ...).
+  /// `extra_args` are appended to the command line (--remap ...); a `--dds-profile` among
+  /// them replaces the loopback profile.
   ServiceUnderTest(const std::string& config_path, const std::string& work_dir,
                    std::uint32_t domain = serviceTestDomain(), const std::vector<std::string>& extra_args = {});
   bool started() const { return started_; }

@@ -11,6 +11,7 @@
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TopicDataType.hpp>
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <memory>
 #include <stdexcept>
@@ -32,6 +33,9 @@ struct ParticipantOptions {
   std::string profile_name = "lanegeo_participant";
   std::uint32_t domain_id = 0;  // DDS domain (ROS_DOMAIN_ID)
   std::string name = "lanegeo"; // participant name seen by discovery tools
+  /// Applied to the profile's QoS just before the participant is created (tests: a
+  /// capturing transport, another identity's security properties). Empty: none.
+  std::function<void(eprosima::fastdds::dds::DomainParticipantQos&)> adjust_qos;
 };
 
 /// The loopback-only profile this build ships: $LANEGEO_DDS_PROFILE if set, else the

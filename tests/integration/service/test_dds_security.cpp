@@ -4,9 +4,14 @@
 // vehicle identity reach the service identity intact, while no coordinate, frame id or type
 // name of theirs appears in the UDP payloads (recorded by a ChainingTransport; the same
 // samples without security do show them); a participant without credentials, or with an
-// identity of another CA, matches nothing; access control refuses what a grant lacks.
+// identity of another CA, matches nothing; access control refuses what a grant lacks, locally
+// and, for a grant the vehicle signed itself, at the service.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
 #include <thread>
 
 #include "lanegeo/dds/participant.hpp"
@@ -56,6 +61,24 @@ class DdsSecurity : public ::testing::Test {
     tmp_ = new TempDir();
     makeKeystore(*tmp_ / "keystore", tmp_->path());
     makeKeystore(*tmp_ / "rogue", tmp_->path());  // another CA, same enclave names
+    forgeVehicleGrant();
+  }
+
+  /// The vehicle granting itself load_map: the operator's grant with the vehicle's subject,
+  /// signed by the rogue CA (the vehicle cannot sign with the real one) as forged/permissions.p7s.
+  static void forgeVehicleGrant() {
+    std::ifstream in(*tmp_ / "keystore/enclaves/lanegeo/operator/permissions.xml");
+    std::stringstream text;
+    text << in.rdbuf();
+    const std::string xml =
+        std::regex_replace(text.str(), std::regex("/lanegeo/operator"), std::string("/lanegeo/vehicle"));
+    std::filesystem::create_directories(*tmp_ / "forged");
+    std::ofstream(*tmp_ / "forged/permissions.xml") << xml;
+    const auto r = runCommand({"/usr/bin/openssl", "smime", "-sign", "-text", "-in", *tmp_ / "forged/permissions.xml",
+                               "-out", *tmp_ / "forged/permissions.p7s", "-signer", *tmp_ / "rogue/public/ca.cert.pem",
+                               "-inkey", *tmp_ / "rogue/private/ca.key.pem"},
+                              tmp_->path(), std::chrono::seconds(30));
+    ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
   }
   static void TearDownTestSuite() { delete tmp_; }
 
@@ -187,6 +210,41 @@ TEST_F(DdsSecurity, ParticipantsWithoutCredentialsOrOfAnotherCaMatchNothing) {
   EXPECT_EQ(s.total_count, 1);
   rogue_writer.get_publication_matched_status(p);
   EXPECT_EQ(p.total_count, 0);
+}
+
+// The service's own access control: a vehicle (real identity) with a grant it signed itself
+// (the rogue CA as its permissions CA, so its own plugin accepts it) can create a load_map
+// request writer, but the service validates the grant with the real CA and admits the
+// participant to nothing: its request matches no reader, while the operator's does.
+TEST_F(DdsSecurity, AGrantNotSignedByTheCaIsRefusedByTheService) {
+  using LoadMapRequest = lanegeo_msgs::srv::LoadMap_RequestPubSubType;
+  Participant service(options("keystore", "service"));
+  auto& requests = service.createReader(service.topic<LoadMapRequest>("rq/load_mapRequest"), dds::serviceReaderQos());
+  Participant op(options("keystore", "operator"));
+  auto& op_writer = op.createWriter(op.topic<LoadMapRequest>("rq/load_mapRequest"), dds::serviceWriterQos());
+  dds::ParticipantOptions forged = options("keystore", "vehicle");
+  const auto vehicle_qos = forged.adjust_qos;
+  const std::string rogue = *tmp_ / "rogue/enclaves/lanegeo/vehicle/";
+  forged.adjust_qos = [vehicle_qos, rogue](fdds::DomainParticipantQos& qos) {
+    vehicle_qos(qos);
+    for (auto& p : qos.properties().properties()) {
+      const std::string prefix = "dds.sec.access.builtin.Access-Permissions.";
+      if (p.name() == prefix + "permissions_ca") p.value() = "file://" + rogue + "permissions_ca.cert.pem";
+      if (p.name() == prefix + "governance") p.value() = "file://" + rogue + "governance.p7s";
+      if (p.name() == prefix + "permissions") p.value() = "file://" + *tmp_ / "forged/permissions.p7s";
+    }
+  };
+  Participant vehicle(forged);
+  auto& forged_writer =
+      vehicle.createWriter(vehicle.topic<LoadMapRequest>("rq/load_mapRequest"), dds::serviceWriterQos());
+  ASSERT_TRUE(dds::waitForMatch(op_writer, 1, kMatchTimeout));
+  std::this_thread::sleep_for(kStrangerWait);
+  fdds::PublicationMatchedStatus p;
+  forged_writer.get_publication_matched_status(p);
+  EXPECT_EQ(p.total_count, 0);
+  fdds::SubscriptionMatchedStatus s;
+  requests.get_subscription_matched_status(s);
+  EXPECT_EQ(s.total_count, 1);  // the operator only
 }
 
 TEST_F(DdsSecurity, AccessControlRefusesWhatAGrantLacks) {

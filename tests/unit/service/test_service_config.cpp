@@ -222,6 +222,28 @@ TEST_F(ServiceConfigTest, MarkersAreOffByDefaultAndAtMostTwoHertz) {
   EXPECT_NE(e.find("service.markers.rate"), std::string::npos) << e;
 }
 
+TEST_F(ServiceConfigTest, LoadMapLimitsHaveDefaultsAndAreChecked) {
+  const auto c = lanegeo::service::loadServiceConfig(
+      write("maps: {max_points: 1000, max_requests_per_s: 0.5, request_burst: 1, max_pending_loads: 3}\n"));
+  EXPECT_EQ(c.maps.max_points, 1000U);
+  EXPECT_EQ(c.maps.max_requests_per_s, 0.5);
+  EXPECT_EQ(c.maps.request_burst, 1U);
+  EXPECT_EQ(c.maps.max_pending_loads, 3U);
+  const char* src = std::getenv("LANEGEO_SOURCE_DIR");
+  ASSERT_NE(src, nullptr);
+  const auto shipped = lanegeo::service::loadServiceConfig(std::string(src) + "/config/lanegeo.yaml");
+  const lanegeo::service::MapsConfig d;
+  EXPECT_EQ(shipped.maps.max_points, d.max_points);
+  EXPECT_EQ(shipped.maps.max_requests_per_s, d.max_requests_per_s);
+  EXPECT_EQ(shipped.maps.request_burst, d.request_burst);
+  EXPECT_EQ(shipped.maps.max_pending_loads, d.max_pending_loads);
+  for (const char* bad : {"max_points: 0", "max_requests_per_s: 0", "request_burst: 0", "max_pending_loads: 0"}) {
+    const std::string e = errorOf(std::string("maps: {") + bad + "}\n");
+    const std::string key = std::string("maps.") + std::string(bad).substr(0, std::string(bad).find(':'));
+    EXPECT_NE(e.find(key), std::string::npos) << e;
+  }
+}
+
 TEST_F(ServiceConfigTest, MissingFileIsAnError) {
   EXPECT_THROW(lanegeo::service::loadServiceConfig((dir_ / "none.yaml").string()), lanegeo::io::IoError);
 }

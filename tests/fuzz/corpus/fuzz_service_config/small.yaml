@@ -7,6 +7,10 @@ service:
 maps:
   allowed_dirs: [maps, /srv/maps]
   max_file_mb: 10
+  max_points: 100000
+  max_requests_per_s: 0.5
+  request_burst: 2
+  max_pending_loads: 1
   projection: {type: utm, origin: {lat: 49.0, lon: 8.4}}
   startup: maps/town.osm
 localizer:

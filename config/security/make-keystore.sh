@@ -28,8 +28,8 @@
 # Usage: make-keystore.sh KEYSTORE [--domains MIN-MAX] [--days N]
 #   --domains  DDS domains the governance and permissions cover (default 0-232)
 #   --days     validity of the certificates and permissions (default 365)
-# Refuses to overwrite an existing KEYSTORE/private/ca.key.pem. Private keys are created
-# mode 600. Needs openssl (Debian package openssl).
+# Refuses to overwrite an existing KEYSTORE/private/ca.key.pem. Private keys are mode 600,
+# private/ 700, everything else world-readable. Needs openssl (Debian package openssl).
 set -eu
 
 usage() { echo "usage: $0 KEYSTORE [--domains MIN-MAX] [--days N]" >&2; exit 2; }
@@ -196,4 +196,11 @@ enclave service "$OUTPUTS rr/load_mapReply $FLEET" "$INPUTS rq/load_mapRequest $
 enclave vehicle "$INPUTS" "$OUTPUTS"
 enclave operator "rq/load_mapRequest rt/initialpose" "rr/load_mapReply rt/lanegeo/status /rt/diagnostics rt/lanegeo/markers"
 chmod 644 "$KEYSTORE/public/ca.cert.pem" "$KEYSTORE/enclaves/governance.xml" "$KEYSTORE/enclaves/governance.p7s"
+# Directories readable by all (a service user other than the keystore's owner must reach its
+# enclave); the private keys stay 600 and private/ 700.
+for d in "$KEYSTORE" "$KEYSTORE/public" "$KEYSTORE/enclaves" "$KEYSTORE/enclaves/lanegeo" \
+         "$KEYSTORE/enclaves/lanegeo/service" "$KEYSTORE/enclaves/lanegeo/vehicle" \
+         "$KEYSTORE/enclaves/lanegeo/operator"; do
+  chmod 755 "$d"
+done
 echo "keystore $KEYSTORE: enclaves /lanegeo/service, /lanegeo/vehicle, /lanegeo/operator (valid $DAYS days)"

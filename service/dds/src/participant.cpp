@@ -76,6 +76,7 @@ Participant::Participant(const ParticipantOptions& options,
   fdds::DomainParticipantQos qos = loadParticipantQos(resolved);
   qos.name(options.name);
   applyWireFaults(qos, options.wire_faults);
+  if (options.adjust_qos) options.adjust_qos(qos);
   participant_ = fdds::DomainParticipantFactory::get_instance()->create_participant(
       options.domain_id, qos, listener, mask);
   if (participant_ == nullptr) {

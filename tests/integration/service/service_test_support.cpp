@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -174,8 +175,14 @@ namespace {
 std::vector<std::string> serviceCommand(const std::string& config_path, std::uint32_t domain,
                                         const std::vector<std::string>& extra_args, const std::string& profile) {
   std::vector<std::string> argv = {binDir() + "/lanegeo-service", "--config", config_path, "--domain",
-                                   std::to_string(domain), "--dds-profile",
-                                   profile.empty() ? loopbackProfile() : profile};
+                                   std::to_string(domain)};
+  // The loopback profile unless the test gives its own (`profile`, or the secure one in
+  // `extra_args`).
+  if (!profile.empty()) {
+    argv.insert(argv.end(), {"--dds-profile", profile});
+  } else if (std::find(extra_args.begin(), extra_args.end(), "--dds-profile") == extra_args.end()) {
+    argv.insert(argv.end(), {"--dds-profile", loopbackProfile()});
+  }
   argv.insert(argv.end(), extra_args.begin(), extra_args.end());
   return argv;
 }

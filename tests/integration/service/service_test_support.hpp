@@ -93,7 +93,8 @@ void writeServiceConfig(const std::string& path, const ServiceConfigSpec& spec);
 /// started and waited for (its "running" line, at most 20 s).
 class ServiceUnderTest {
  public:
-  /// `extra_args` are appended to the command line (--remap ...); `profile` "" = loopback.
+  /// `extra_args` are appended to the command line (--remap ...); `profile` "" = loopback,
+  /// unless a `--dds-profile` among `extra_args` gives one (the secure one).
   ServiceUnderTest(const std::string& config_path, const std::string& work_dir,
                    std::uint32_t domain = serviceTestDomain(), const std::vector<std::string>& extra_args = {},
                    const std::string& profile = "");

@@ -11,6 +11,7 @@
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TopicDataType.hpp>
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <memory>
 #include <stdexcept>
@@ -35,6 +36,9 @@ struct ParticipantOptions {
   std::string name = "lanegeo"; // participant name seen by discovery tools
   /// Fault injection (tests and experiments only): none by default.
   WireFaults wire_faults;
+  /// Applied to the profile's QoS just before the participant is created (tests: a
+  /// capturing transport, another identity's security properties). Empty: none.
+  std::function<void(eprosima::fastdds::dds::DomainParticipantQos&)> adjust_qos;
 };
 
 /// The loopback-only profile this build ships: $LANEGEO_DDS_PROFILE if set, else the

@@ -6,7 +6,7 @@ JOBS ?= 2
 BUILD_TYPE ?= Release
 CMAKE_FLAGS ?=
 
-.PHONY: paper-tables all deps configure build demo test test-targets san-configure test-asan fuzz-build fuzz fuzz-smoke clean
+.PHONY: bench-fleet paper-tables all deps configure build demo test test-targets san-configure test-asan fuzz-build fuzz fuzz-smoke clean
 
 all: build
 
@@ -37,6 +37,13 @@ test-targets: build
 # PAPER_ARGS narrows it, e.g. PAPER_ARGS="--seeds 3 --km 0.5".
 paper-tables: build
 	$(BUILD_DIR)/bin/lanegeo paper-tables --out $(BUILD_DIR)/paper $(PAPER_ARGS)
+
+# Fleet capacity of this host (issue 11; README.md, "Fleet benchmark"): vehicles sustained at
+# 10 Hz by one and two --fleet shards and the single-vehicle baseline, on the loopback
+# profile; not a test, about 10 min (--budget-s). BENCH_FLEET_ARGS narrows it, e.g.
+# BENCH_FLEET_ARGS="--drives town-rural-hd --shards 1 --steps 8,16".
+bench-fleet: build
+	nice $(BUILD_DIR)/bin/lanegeo bench fleet $(BENCH_FLEET_ARGS)
 
 # One sanitizer build (clang-14, ASan + UBSan with -fno-sanitize-recover=all, libFuzzer's
 # coverage instrumentation) in SAN_DIR serves both the fuzz targets and the test suite: CI

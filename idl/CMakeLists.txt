@@ -35,6 +35,7 @@ set(LANEGEO_IDL_FILES
   lanegeo_msgs/srv/LoadMap.idl
   lanegeo_fleet/msg/ShardAnnouncement.idl
   lanegeo_fleet/msg/VehicleState.idl
+  lanegeo_fleet/msg/FleetStatus.idl
 )
 lanegeo_idl_library(lanegeo_msgs_idl
   IDL_ROOT ${CMAKE_CURRENT_SOURCE_DIR}

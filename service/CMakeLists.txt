@@ -38,6 +38,7 @@ add_library(lanegeo_service STATIC
   src/rendezvous.cpp
   src/shard_membership.cpp
   src/fleet_shards.cpp
+  src/fleet_status.cpp
   src/shard_channel.cpp
 )
 target_include_directories(lanegeo_service PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

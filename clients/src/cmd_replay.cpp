@@ -28,16 +28,6 @@ struct ReplayOptions {
   DdsClientOptions dds;
 };
 
-/// The poses received, one per stamp (the first), in stamp order.
-std::vector<core::StampedPose> receivedTrajectory(const SampleInbox<PoseMsg>& inbox) {
-  std::map<std::int64_t, core::StampedPose> by_stamp;
-  for (const auto& e : inbox.entries()) by_stamp.emplace(e.stamp_key, dds::fromPoseMsg(e.msg));
-  std::vector<core::StampedPose> out;
-  out.reserve(by_stamp.size());
-  for (const auto& [key, pose] : by_stamp) out.push_back(pose);
-  return out;
-}
-
 ReplaySettings settingsOf(const ReplayOptions& o) {
   ReplaySettings s;
   s.pose_timeout = std::chrono::milliseconds(o.timeout_ms);

@@ -27,6 +27,9 @@ void addLoadMapCommand(CLI::App& app);
 void addEchoCommand(CLI::App& app);
 void addStatusCommand(CLI::App& app);
 void addBenchDdsCommand(CLI::App& app);
+// Many vehicles (cmd_fleet_sim.cpp, cmd_bench_fleet.cpp).
+void addFleetSimCommand(CLI::App& app);
+void addBenchFleetCommand(CLI::App& app);
 #endif
 
 }  // namespace lanegeo::cli

@@ -15,18 +15,20 @@ struct LatencySummary {
   double max_ms = 0.0;
 };
 
-/// Nearest-rank percentiles (p-th: the ceil(p/100 * n)-th smallest); zeros when empty.
+/// The nearest-rank p-th percentile of sorted, non-empty `ms`: the ceil(p/100 * n)-th smallest.
+inline double nearestRank(const std::vector<double>& ms, double p) {
+  const auto r = static_cast<std::size_t>(std::ceil(p / 100.0 * static_cast<double>(ms.size())));
+  return ms[std::min(ms.size(), std::max<std::size_t>(r, 1)) - 1];
+}
+
+/// Nearest-rank percentiles; zeros when empty.
 inline LatencySummary summarizeLatency(std::vector<double> ms) {
   LatencySummary s;
   s.count = ms.size();
   if (ms.empty()) return s;
   std::sort(ms.begin(), ms.end());
-  auto rank = [&ms](double p) {
-    const auto r = static_cast<std::size_t>(std::ceil(p / 100.0 * static_cast<double>(ms.size())));
-    return ms[std::min(ms.size(), std::max<std::size_t>(r, 1)) - 1];
-  };
-  s.p50_ms = rank(50.0);
-  s.p99_ms = rank(99.0);
+  s.p50_ms = nearestRank(ms, 50.0);
+  s.p99_ms = nearestRank(ms, 99.0);
   s.max_ms = ms.back();
   return s;
 }

@@ -4,12 +4,14 @@
 
 #include <cstddef>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "lanegeo/core/se2.hpp"
 #include "lanegeo/io/detection_frame.hpp"
 #include "lanegeo/io/tum.hpp"
+#include "lanegeo/sim/simulated_drive.hpp"
 
 namespace lanegeo::cli {
 
@@ -23,5 +25,7 @@ struct ReplayInput {
 /// directory. Throws io::IoError (bad dataset, naming file and line) or
 /// std::invalid_argument (bad spec).
 ReplayInput openReplayInput(const std::string& spec);
+/// A simulated drive already in memory, streamed from it (lanegeo fleet-sim: one per vehicle).
+ReplayInput replayInputOf(std::shared_ptr<const sim::SimulatedDrive> drive, const std::string& name);
 
 }  // namespace lanegeo::cli

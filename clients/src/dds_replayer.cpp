@@ -95,6 +95,7 @@ ReplayResult Replayer::run(const ReplaySettings& s) {
     if (it == arrived.end()) continue;
     result.latency_ms.push_back(
         std::chrono::duration<double, std::milli>(it->second - published[key]).count());
+    result.latency_keys.push_back(key);
   }
   result.poses_received = arrived.size();
   if (!s.closed_loop) {

@@ -39,6 +39,7 @@ struct ReplayResult {
   double wall_s = 0.0;             // first frame published .. last pose (or timeout)
   /// Publish-to-pose latency of each frame that got its pose, in sending order (ms).
   std::vector<double> latency_ms;
+  std::vector<std::int64_t> latency_keys;  // the stamp key of each latency_ms
   std::vector<std::int64_t> frame_keys;  // stamp keys of the frames sent
   bool input_ended = false;             // the drive has no frames left
 };

@@ -1,6 +1,7 @@
 #include "dds_service_link.hpp"
 
 #include <algorithm>
+#include <map>
 #include <stdexcept>
 #include <thread>
 
@@ -21,8 +22,25 @@ constexpr std::chrono::milliseconds kSettle{300};
 
 ServiceLink::ServiceLink(const DdsClientOptions& o, dds::Reliability input_reliability,
                          const std::string& participant_name)
-    : participant_(makeClientParticipant(o, participant_name)) {
-  auto& p = *participant_;
+    : participant_(makeClientParticipant(o, participant_name)), p_(participant_.get()) {
+  createEndpoints(o, input_reliability);
+}
+
+ServiceLink::ServiceLink(dds::Participant& shared, const DdsClientOptions& o, dds::Reliability input_reliability)
+    : p_(&shared) {
+  createEndpoints(o, input_reliability);
+}
+
+ServiceLink::~ServiceLink() {
+  if (participant_) return;  // the participant's teardown deletes everything
+  p_->deleteReader(*status_reader_);
+  p_->deleteReader(*pose_reader_);
+  p_->deleteWriter(*markings_writer_);
+  p_->deleteWriter(*odometry_writer_);
+}
+
+void ServiceLink::createEndpoints(const DdsClientOptions& o, dds::Reliability input_reliability) {
+  auto& p = *p_;
   odometry_writer_ = &p.createWriter(
       p.topic<nav_msgs::msg::OdometryPubSubType>(serviceTopic(o, dds::names::kOdometry)),
       dds::writerQos(input_reliability, 50));
@@ -34,9 +52,9 @@ ServiceLink::ServiceLink(const DdsClientOptions& o, dds::Reliability input_relia
       p.topic<geometry_msgs::msg::PoseWithCovarianceStampedPubSubType>(
           serviceTopic(o, dds::names::kPose)),
       dds::readerQos(dds::Reliability::Reliable, 10), &poses_);
-  p.createReader(p.topic<lanegeo_msgs::msg::LocalizationStatusPubSubType>(
-                     serviceTopic(o, dds::names::kStatus)),
-                 dds::readerQos(dds::Reliability::BestEffort, 5), &status_);
+  status_reader_ = &p.createReader(p.topic<lanegeo_msgs::msg::LocalizationStatusPubSubType>(
+                                       serviceTopic(o, dds::names::kStatus)),
+                                   dds::readerQos(dds::Reliability::BestEffort, 5), &status_);
 }
 
 void ServiceLink::waitForService(std::chrono::milliseconds timeout) {
@@ -69,6 +87,15 @@ bool ServiceLink::publishOdometry(const io::TumRecord& record) {
 bool ServiceLink::publishFrame(const io::DetectionFrame& frame) {
   lanegeo_msgs::msg::LaneMarkingArray msg = dds::toMsg(frame);
   return markings_writer_->write(&msg);
+}
+
+std::vector<core::StampedPose> receivedTrajectory(const SampleInbox<PoseMsg>& inbox) {
+  std::map<std::int64_t, core::StampedPose> by_stamp;
+  for (const auto& e : inbox.entries()) by_stamp.emplace(e.stamp_key, dds::fromPoseMsg(e.msg));
+  std::vector<core::StampedPose> out;
+  out.reserve(by_stamp.size());
+  for (const auto& [key, pose] : by_stamp) out.push_back(pose);
+  return out;
 }
 
 }  // namespace lanegeo::cli

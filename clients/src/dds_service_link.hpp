@@ -5,6 +5,7 @@
 #include <chrono>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "dds_client.hpp"
 #include "dds_inbox.hpp"
@@ -25,6 +26,14 @@ class ServiceLink {
   /// Inputs published with `input_reliability` (depths as the service's readers: 50, 5).
   ServiceLink(const DdsClientOptions& options, dds::Reliability input_reliability,
               const std::string& participant_name);
+  /// The same endpoints on `shared`, a participant of many links (lanegeo fleet-sim: one
+  /// per process, a link per vehicle namespace); it must outlive the link. Not thread-safe
+  /// against other entity creation on `shared`.
+  ServiceLink(dds::Participant& shared, const DdsClientOptions& options, dds::Reliability input_reliability);
+  /// With a shared participant, deletes this link's endpoints (its inboxes go with it).
+  ~ServiceLink();
+  ServiceLink(const ServiceLink&) = delete;
+  ServiceLink& operator=(const ServiceLink&) = delete;
 
   /// Waits until both input writers and the pose reader have matched the service (at
   /// most `timeout`), then a short settle so the service's side has matched us too.
@@ -43,10 +52,17 @@ class ServiceLink {
   // Inboxes before the participant: they must outlive the readers that call them.
   SampleInbox<PoseMsg> poses_;
   SampleInbox<StatusMsg> status_;
-  std::unique_ptr<dds::Participant> participant_;
+  void createEndpoints(const DdsClientOptions& options, dds::Reliability input_reliability);
+
+  std::unique_ptr<dds::Participant> participant_;  // own; null with a shared one
+  dds::Participant* p_ = nullptr;                  // the one used
+  eprosima::fastdds::dds::DataReader* status_reader_ = nullptr;
   eprosima::fastdds::dds::DataWriter* odometry_writer_ = nullptr;
   eprosima::fastdds::dds::DataWriter* markings_writer_ = nullptr;
   eprosima::fastdds::dds::DataReader* pose_reader_ = nullptr;
 };
+
+/// The poses received, one per stamp (the first), in stamp order.
+std::vector<core::StampedPose> receivedTrajectory(const SampleInbox<PoseMsg>& inbox);
 
 }  // namespace lanegeo::cli

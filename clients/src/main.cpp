@@ -19,6 +19,8 @@ int main(int argc, char** argv) {
   lanegeo::cli::addEchoCommand(app);
   lanegeo::cli::addStatusCommand(app);
   lanegeo::cli::addBenchDdsCommand(app);
+  lanegeo::cli::addFleetSimCommand(app);
+  lanegeo::cli::addBenchFleetCommand(app);
 #endif
   try {
     app.parse(argc, argv);

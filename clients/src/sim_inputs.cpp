@@ -50,9 +50,16 @@ void addMapDriveOptions(CLI::App& cmd, MapDriveOptions& o) {
 }
 
 sim::SimulatedDrive simulateOverMap(const MapDriveOptions& o, std::uint64_t seed) {
+  return simulateOverMap(loadDriveMap(o), o, seed);
+}
+
+io::MapData loadDriveMap(const MapDriveOptions& o) {
   io::MapLoadOptions load;
   load.projection = {io::Projection::Type::Utm, o.origin};
-  const io::MapData map = io::loadMap(o.map_path, load);
+  return io::loadMap(o.map_path, load);
+}
+
+sim::SimulatedDrive simulateOverMap(const io::MapData& map, const MapDriveOptions& o, std::uint64_t seed) {
   sim::MapDriveSpec spec;
   spec.length_km = o.length_km;
   spec.motorway_dashes = o.dashes == "motorway";

@@ -35,6 +35,9 @@ void addMapDriveOptions(CLI::App& cmd, MapDriveOptions& options);
 /// sim::kAerialEndNoiseSigmaM of noise.
 /// Throws io::IoError for a bad map, std::invalid_argument for bad options.
 sim::SimulatedDrive simulateOverMap(const MapDriveOptions& options, std::uint64_t seed);
+/// The same in two steps: the map once (io::IoError), then drives over it (many vehicles).
+io::MapData loadDriveMap(const MapDriveOptions& options);
+sim::SimulatedDrive simulateOverMap(const io::MapData& map, const MapDriveOptions& options, std::uint64_t seed);
 
 /// "sim:SCENARIO[:SEED]" → {scenario, seed}; nullopt when `spec` does not start with
 /// "sim:". Throws std::invalid_argument for a bad seed.

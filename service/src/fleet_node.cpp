@@ -173,6 +173,7 @@ class FleetNode : public FleetEdge {
     diagnostics_writer_->write(&msg);
   }
   void publishSnapshot(const VehicleSnapshot& snapshot) override { shards_->publish(snapshot); }
+  void publishFleetStatus(const ShardStatusReport& status) override { shards_->publish(status); }
   bool sendReply(const RequestId& request, const MapReply& reply, std::chrono::milliseconds wait) override {
     return writeReply(*reply_writer_, reply_listener_, request, reply, wait);
   }

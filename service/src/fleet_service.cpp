@@ -106,7 +106,9 @@ void FleetService::process(const std::string& ns, QueuedFrame&& frame) {
     v = it->second.get();  // stays until scheduler_.remove(ns) has returned
   }
   if (v->first_frame.exchange(false)) warmStart(ns, *v, frame.frame.stamp);
+  const std::uint64_t before = v->session->stats().frames_processed;
   v->session->process(std::move(frame), maps_.current(), running_);
+  counters_.frames_processed += v->session->stats().frames_processed - before;
 }
 
 void FleetService::admitPending() {
@@ -255,6 +257,7 @@ void FleetService::housekeepingLoop() {
     if (Clock::now() >= next_diagnostics) {
       next_diagnostics += period;
       publishDiagnostics();
+      publishFleetStatus();
     }
   }
 }

@@ -79,6 +79,7 @@ void FleetService::warmStart(const std::string& ns, Vehicle& v, double first_sta
   const bool warm = track.valid && v.session->warmStart(track, first_stamp, config_.fleet.warm_start_max_age_s);
   (warm ? counters_.warm_starts : counters_.cold_starts)++;
   if (from.empty()) return;  // a vehicle new to the fleet: a cold start is its normal start
+  if (from != shards_.self()) (warm ? counters_.handovers_warm : counters_.handovers_cold)++;
   // A handover: say how it went (an operator's first question after a shard died).
   std::ostringstream msg;
   msg << "lanegeo-service: fleet: " << ns << ": " << (warm ? "warm" : "cold") << " start from " << from

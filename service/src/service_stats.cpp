@@ -9,6 +9,7 @@ namespace lanegeo::service {
 namespace {
 // At most this many latency samples are kept (a minute at 1 kHz).
 constexpr std::size_t kMaxLatencySamples = 60000;
+constexpr std::chrono::seconds kKeep{60};
 }  // namespace
 
 const char* toString(DropReason reason) {
@@ -33,21 +34,24 @@ std::uint64_t ServiceStats::droppedTotal() const {
   return total;
 }
 
-void ServiceStats::recordLatency(double ms) {
+void TimedSamples::record(double ms) {
+  const auto now = std::chrono::steady_clock::now();
   std::lock_guard<std::mutex> lock(mutex_);
-  latencies_.emplace_back(std::chrono::steady_clock::now(), ms);
-  while (latencies_.size() > kMaxLatencySamples) latencies_.pop_front();
+  samples_.emplace_back(now, ms);
+  while (samples_.size() > kMaxLatencySamples || (!samples_.empty() && now - samples_.front().first > kKeep)) {
+    samples_.pop_front();
+  }
 }
 
-LatencySummary ServiceStats::latency(std::chrono::seconds window) const {
-  std::vector<double> values;
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    const auto since = std::chrono::steady_clock::now() - window;
-    for (const auto& [t, ms] : latencies_) {
-      if (t >= since) values.push_back(ms);
-    }
+void TimedSamples::appendBetween(std::chrono::steady_clock::time_point since,
+                                 std::chrono::steady_clock::time_point until, std::vector<double>& out) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  for (const auto& [t, ms] : samples_) {
+    if (t >= since && t < until) out.push_back(ms);
   }
+}
+
+LatencySummary summarizeLatency(std::vector<double> values) {
   LatencySummary s;
   s.samples = values.size();
   if (values.empty()) return s;
@@ -60,6 +64,15 @@ LatencySummary ServiceStats::latency(std::chrono::seconds window) const {
   s.p99_ms = at(0.99);
   s.max_ms = values.back();
   return s;
+}
+
+void ServiceStats::recordLatency(double ms) { latencies_.record(ms); }
+
+LatencySummary ServiceStats::latency(std::chrono::seconds window) const {
+  std::vector<double> values;
+  const auto now = std::chrono::steady_clock::now();
+  latencies_.appendBetween(now - window, now + std::chrono::seconds(1), values);
+  return summarizeLatency(std::move(values));
 }
 
 }  // namespace lanegeo::service

@@ -6,6 +6,7 @@
 
 #include "dds_listeners.hpp"
 #include "lanegeo/dds/fleet_convert.hpp"
+#include "lanegeo_fleet/msg/FleetStatusPubSubTypes.h"
 #include "lanegeo_fleet/msg/ShardAnnouncementPubSubTypes.h"
 #include "lanegeo_fleet/msg/VehicleStatePubSubTypes.h"
 
@@ -33,7 +34,44 @@ Qos boundedInstances(Qos q, std::size_t instances) {
   return q;
 }
 
+lanegeo_fleet::msg::FleetStatus toFleetStatusMsg(const ShardStatusReport& r) {
+  lanegeo_fleet::msg::FleetStatus m;
+  m.shard_id(r.shard_id);
+  m.stamp(r.stamp);
+  m.vehicles(r.vehicles);
+  m.shards_live(r.shards_live);
+  m.vehicles_admitted(r.vehicles_admitted);
+  m.vehicles_retired(r.vehicles_retired);
+  m.frames_processed(r.frames_processed);
+  m.frames_per_s(r.frames_per_s);
+  auto dropped = [&r](DropReason reason) { return r.dropped[static_cast<std::size_t>(reason)]; };
+  m.dropped_queue_overflow(dropped(DropReason::QueueOverflow));
+  m.dropped_no_odometry(dropped(DropReason::NoOdometry));
+  m.dropped_odometry_not_covered(dropped(DropReason::OdometryNotCovered));
+  m.dropped_odometry_too_old(dropped(DropReason::OdometryTooOld));
+  m.dropped_odometry_gap(dropped(DropReason::OdometryGap));
+  m.dropped_invalid_stamp(dropped(DropReason::InvalidStamp));
+  m.dropped_out_of_order(dropped(DropReason::OutOfOrder));
+  m.dropped_invalid_prior(dropped(DropReason::InvalidPrior));
+  m.dropped_internal_error(dropped(DropReason::InternalError));
+  m.latency_samples(static_cast<std::uint32_t>(r.latency.samples));
+  m.latency_p50_ms(r.latency.p50_ms);
+  m.latency_p99_ms(r.latency.p99_ms);
+  m.processing_p50_ms(r.processing.p50_ms);
+  m.processing_p99_ms(r.processing.p99_ms);
+  m.handovers_warm(r.handovers_warm);
+  m.handovers_cold(r.handovers_cold);
+  m.handed_over(r.handed_over);
+  return m;
+}
+
 }  // namespace
+
+fdds::DataWriterQos fleetStatusWriterQos() {
+  fdds::DataWriterQos q = durableQos(fdds::DataWriterQos(fdds::DATAWRITER_QOS_DEFAULT));
+  q.durability().kind = fdds::VOLATILE_DURABILITY_QOS;  // a summary is news, not state
+  return q;
+}
 
 fdds::DataWriterQos shardWriterQos(double lease_s) {
   fdds::DataWriterQos q = durableQos(fdds::DataWriterQos(fdds::DATAWRITER_QOS_DEFAULT));
@@ -119,6 +157,13 @@ ShardChannel::ShardChannel(dds::Participant& p, std::mutex& mutex, const Service
   auto& state = p.topic<lanegeo_fleet::msg::VehicleStatePubSubType>(kStateTopic);
   state_writer_ = &p.createWriter(state, stateWriterQos(instances));
   p.createReader(state, stateReaderQos(instances), state_listener_.get());
+  status_writer_ = &p.createWriter(p.topic<lanegeo_fleet::msg::FleetStatusPubSubType>(kFleetStatusTopic),
+                                   fleetStatusWriterQos());
+}
+
+void ShardChannel::publish(const ShardStatusReport& r) {
+  auto msg = toFleetStatusMsg(r);
+  status_writer_->write(&msg);
 }
 
 void ShardChannel::publish(const VehicleSnapshot& s) {

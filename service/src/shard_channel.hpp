@@ -2,7 +2,8 @@
 // (AUTOMATIC liveliness, lease service.fleet.shard_lease_s), the reader that turns the
 // other shards' announcements, lost liveliness and unmatched writers into on_shard_alive /
 // on_shard_gone, and the vehicles' snapshots on lanegeo/fleet/state (keyed by vehicle,
-// TRANSIENT_LOCAL, KEEP_LAST 1, RELIABLE). Private to lanegeo_service.
+// TRANSIENT_LOCAL, KEEP_LAST 1, RELIABLE), and the shard's summary on lanegeo/fleet/status.
+// Private to lanegeo_service.
 #pragma once
 
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
@@ -19,6 +20,7 @@ namespace lanegeo::service {
 
 inline constexpr const char* kShardsTopic = "lanegeo/fleet/shards";
 inline constexpr const char* kStateTopic = "lanegeo/fleet/state";
+inline constexpr const char* kFleetStatusTopic = "lanegeo/fleet/status";
 
 /// The announcement's writer: written once, kept for late readers; its liveliness is the
 /// shard's.
@@ -26,6 +28,8 @@ eprosima::fastdds::dds::DataWriterQos shardWriterQos(double lease_s);
 /// The snapshot writer and reader: `instances` vehicles at most, one sample each.
 eprosima::fastdds::dds::DataWriterQos stateWriterQos(std::size_t instances);
 eprosima::fastdds::dds::DataReaderQos stateReaderQos(std::size_t instances);
+/// lanegeo/fleet/status: RELIABLE, VOLATILE, KEEP_LAST 1 (per shard: keyed).
+eprosima::fastdds::dds::DataWriterQos fleetStatusWriterQos();
 
 /// Maps announcement writers (by GUID) to shard ids and reports the shards' comings and
 /// goings. Never blocks: one short lock of its own.
@@ -53,11 +57,14 @@ class ShardChannel {
   /// shard. Throws dds::DdsError.
   ShardChannel(dds::Participant& p, std::mutex& mutex, const ServiceConfig& config, const FleetCallbacks& cb);
   void publish(const VehicleSnapshot& snapshot);
+  /// This shard's summary on lanegeo/fleet/status (keyed by shard, KEEP_LAST 1, RELIABLE).
+  void publish(const ShardStatusReport& status);
 
  private:
   ShardListener shard_listener_;
   std::unique_ptr<eprosima::fastdds::dds::DataReaderListener> state_listener_;
   eprosima::fastdds::dds::DataWriter* state_writer_ = nullptr;
+  eprosima::fastdds::dds::DataWriter* status_writer_ = nullptr;
   std::string shard_id_;
 };
 

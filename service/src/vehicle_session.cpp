@@ -197,6 +197,7 @@ void VehicleSession::process(QueuedFrame&& queued, const std::shared_ptr<const L
   }
   last_status_wall_s_ = wallSeconds();
   stats_.recordLatency(std::chrono::duration<double, std::milli>(Clock::now() - queued.received).count());
+  stats_.recordProcessing(e.timings.total_ms);
 }
 
 }  // namespace lanegeo::service

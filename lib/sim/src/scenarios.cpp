@@ -111,7 +111,12 @@ SimulatedDrive simulateScenario(const std::string& name, std::uint64_t seed,
   } else if (d.start == StartOn::Motorway && net.motorway_lane_ids.size() >= 3) {
     setup.drive.route.start_lane_id = net.motorway_lane_ids[2];  // middle lane, first carriageway
   }
-  SimulatedDrive drive = simulateDrive(net.map, setup.drive, seed);
+  if (options.drive_seed > 0 && setup.network.map_painted_dashes) {
+    throw std::invalid_argument("scenario '" + name + "': another drive over the same map (drive seed " +
+                                std::to_string(options.drive_seed) + ") needs the -hd style (the map's dashes " +
+                                "lie where the drive's seed paints them)");
+  }
+  SimulatedDrive drive = simulateDrive(net.map, setup.drive, options.drive_seed > 0 ? options.drive_seed : seed);
   drive.name = name;
   if (setup.network.map_painted_dashes) {  // the same seed: the dashes the detections show
     const DetectionSimulator detector(drive.map, setup.drive.dash_patterns,

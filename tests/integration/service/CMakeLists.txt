@@ -23,8 +23,11 @@ target_include_directories(test_service_bad_samples PRIVATE ${PROJECT_SOURCE_DIR
 target_link_libraries(test_service_bad_samples PRIVATE CLI11::CLI11)
 # lanegeo-service --fleet: several `lanegeo replay` vehicles against one process.
 set(LANEGEO_FLEET_TEST_VEHICLES 20 CACHE STRING "Vehicles of the fleet integration test")
-lanegeo_add_gtest(NAME test_fleet_replay SOURCES test_fleet_replay.cpp
+# Also reads lanegeo/fleet/status (the client's FleetStatusReader compiled in).
+lanegeo_add_gtest(NAME test_fleet_replay
+                  SOURCES test_fleet_replay.cpp ${PROJECT_SOURCE_DIR}/clients/src/fleet_status_reader.cpp
                   LIBS lanegeo_service_test_support LABELS integration TIMEOUT 300)
+target_include_directories(test_fleet_replay PRIVATE ${PROJECT_SOURCE_DIR}/clients/src)
 target_compile_definitions(test_fleet_replay PRIVATE
   LANEGEO_FLEET_TEST_VEHICLES=${LANEGEO_FLEET_TEST_VEHICLES})
 # Two --fleet shards, six real-time `lanegeo replay` vehicles, a kill -9 of one shard (~25 s):

@@ -45,6 +45,10 @@ class FakeFleetEdge : public service::FleetEdge {
     std::lock_guard<std::mutex> lock(mutex);
     snapshots.push_back(s);
   }
+  void publishFleetStatus(const service::ShardStatusReport& s) override {
+    std::lock_guard<std::mutex> lock(mutex);
+    fleet_status.push_back(s);
+  }
   bool sendReply(const service::RequestId&, const service::MapReply&, std::chrono::milliseconds) override {
     return true;
   }
@@ -59,6 +63,7 @@ class FakeFleetEdge : public service::FleetEdge {
   std::mutex mutex;
   std::map<std::string, std::unique_ptr<FakeEdge>> vehicles;
   std::vector<service::VehicleSnapshot> snapshots;  // published, in order
+  std::vector<service::ShardStatusReport> fleet_status;  // lanegeo/fleet/status, in order
   std::atomic<int> deleted{0};
 };
 

@@ -142,6 +142,24 @@ TEST(FleetShards, GainedVehicleWarmStartsFromTheOtherShardsSnapshot) {
   }
   EXPECT_EQ(b.fleet.counters().warm_starts, 1U);
   EXPECT_EQ(b.fleet.counters().cold_starts, 1U);
+  // Its summary: one handover, warm (/car2 is new to the fleet: its cold start is no
+  // handover), both vehicles, every frame.
+  ASSERT_TRUE(eventually([&] {
+    std::lock_guard<std::mutex> lock(b.edge->mutex);
+    return !b.edge->fleet_status.empty() && b.edge->fleet_status.back().frames_processed == 2 * kFrames;
+  }));
+  {
+    std::lock_guard<std::mutex> lock(b.edge->mutex);
+    const service::ShardStatusReport& st = b.edge->fleet_status.back();
+    EXPECT_EQ(st.shard_id, "shard-b");
+    EXPECT_EQ(st.vehicles, 2U);
+    EXPECT_EQ(st.handovers_warm, 1U);
+    EXPECT_EQ(st.handovers_cold, 0U);
+    EXPECT_EQ(st.handed_over, 0U);
+    std::size_t samples = 0;
+    for (const auto& s : b.edge->fleet_status) samples += s.latency.samples;
+    EXPECT_LE(samples, 2 * kFrames);  // the last frames' samples may be in the next summary
+  }
   auto* warm = b.edge->vehicle("/car1");
   auto* cold = b.edge->vehicle("/car2");
   {

@@ -12,6 +12,7 @@
 
 #include "lanegeo/core/track_snapshot.hpp"
 #include "lanegeo/service/service_edge.hpp"
+#include "lanegeo/service/service_stats.hpp"
 
 namespace lanegeo::service {
 
@@ -27,6 +28,24 @@ struct VehicleSnapshot {
   std::string vehicle;  // namespace, "/car17"
   std::string shard;    // the shard that published it
   core::TrackSnapshot track;
+};
+
+/// One shard's summary (lanegeo/fleet/status), built by FleetService::publishFleetStatus.
+struct ShardStatusReport {
+  std::string shard_id;
+  double stamp = 0.0;  // system clock (s)
+  std::uint32_t vehicles = 0;  // served now
+  std::uint32_t shards_live = 0;
+  std::uint64_t vehicles_admitted = 0;
+  std::uint64_t vehicles_retired = 0;
+  std::uint64_t frames_processed = 0;  // of the vehicles served now
+  double frames_per_s = 0.0;           // over the last period
+  std::array<std::uint64_t, static_cast<std::size_t>(DropReason::kCount)> dropped{};  // by DropReason
+  LatencySummary latency;     // receipt -> pose published, the last period's frames
+  LatencySummary processing;  // the method's time, the same frames
+  std::uint64_t handovers_warm = 0;  // vehicles taken over from another shard's snapshot
+  std::uint64_t handovers_cold = 0;  // taken over with no usable snapshot
+  std::uint64_t handed_over = 0;     // lost to another shard
 };
 
 struct FleetCallbacks {
@@ -53,6 +72,8 @@ class FleetEdge {
   virtual void publishDiagnostics(const std::vector<DiagnosticsReport>& reports) = 0;
   /// A served vehicle's track on lanegeo/fleet/state (kept for late readers).
   virtual void publishSnapshot(const VehicleSnapshot& snapshot) = 0;
+  /// This shard's summary on lanegeo/fleet/status (default: not published).
+  virtual void publishFleetStatus(const ShardStatusReport& /*status*/) {}
   virtual bool sendReply(const RequestId& request, const MapReply& reply,
                          std::chrono::milliseconds wait) = 0;
   virtual std::string describe() const = 0;

@@ -42,6 +42,9 @@ struct FleetCounters {
   std::atomic<std::uint64_t> vehicles_handed_over{0};  // lost to another shard (final snapshot sent)
   std::atomic<std::uint64_t> warm_starts{0};  // first frame continued a snapshot's track
   std::atomic<std::uint64_t> cold_starts{0};  // first frame without a usable snapshot
+  std::atomic<std::uint64_t> handovers_warm{0};  // warm starts from another shard's snapshot
+  std::atomic<std::uint64_t> handovers_cold{0};  // cold starts of a vehicle another shard served
+  std::atomic<std::uint64_t> frames_processed{0};  // all vehicles, retired ones included
 };
 
 class FleetService {
@@ -109,6 +112,8 @@ class FleetService {
   void warmStart(const std::string& ns, Vehicle& v, double first_stamp);
   void addShardValues(DiagnosticsReport& fleet) const;
   void publishDiagnostics();
+  // fleet_status.cpp
+  void publishFleetStatus();
   void housekeepingLoop();
 
   ServiceConfig config_;
@@ -128,6 +133,8 @@ class FleetService {
   std::atomic<bool> running_{false};
   std::unique_ptr<FleetEdge> edge_;  // destroyed (explicitly) before the sessions
   std::thread housekeeping_, map_thread_;
+  std::chrono::steady_clock::time_point status_since_ = std::chrono::steady_clock::now();  // housekeeping
+  std::uint64_t status_frames_ = 0;  // counters_.frames_processed at status_since_ (housekeeping)
 };
 
 }  // namespace lanegeo::service

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <deque>
 #include <mutex>
+#include <vector>
 
 namespace lanegeo::service {
 
@@ -35,6 +36,22 @@ struct LatencySummary {
   double max_ms = 0.0;
 };
 
+/// Nearest-rank p50/p99 and the maximum of `values` (zeros when empty).
+LatencySummary summarizeLatency(std::vector<double> values);
+
+/// Millisecond samples with their time, the last minute (and at most 60000) kept.
+class TimedSamples {
+ public:
+  void record(double ms);
+  /// Appends the samples recorded in [since, until) to `out`.
+  void appendBetween(std::chrono::steady_clock::time_point since, std::chrono::steady_clock::time_point until,
+                     std::vector<double>& out) const;
+
+ private:
+  mutable std::mutex mutex_;
+  std::deque<std::pair<std::chrono::steady_clock::time_point, double>> samples_;
+};
+
 class ServiceStats {
  public:
   std::atomic<std::uint64_t> frames_received{0};
@@ -56,11 +73,22 @@ class ServiceStats {
   void recordLatency(double ms);
   /// Percentiles over the last `window` (default one minute).
   LatencySummary latency(std::chrono::seconds window = std::chrono::seconds(60)) const;
+  /// The method's own time of one frame (the Localizer's total).
+  void recordProcessing(double ms) { processing_.record(ms); }
+  /// The samples of [since, until) appended to `out` (the fleet's per-shard percentiles).
+  void appendLatencies(std::chrono::steady_clock::time_point since, std::chrono::steady_clock::time_point until,
+                       std::vector<double>& out) const {
+    latencies_.appendBetween(since, until, out);
+  }
+  void appendProcessing(std::chrono::steady_clock::time_point since, std::chrono::steady_clock::time_point until,
+                        std::vector<double>& out) const {
+    processing_.appendBetween(since, until, out);
+  }
 
  private:
   std::array<std::atomic<std::uint64_t>, static_cast<std::size_t>(DropReason::kCount)> dropped_{};
-  mutable std::mutex mutex_;
-  std::deque<std::pair<std::chrono::steady_clock::time_point, double>> latencies_;
+  TimedSamples latencies_;
+  TimedSamples processing_;
 };
 
 }  // namespace lanegeo::service

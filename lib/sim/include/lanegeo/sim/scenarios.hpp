@@ -44,6 +44,10 @@ SimulatedDrive simulateScenario(const std::string& name, std::uint64_t seed);
 struct ScenarioOptions {
   double length_km = 0.0;  // > 0: drive this far instead of the scenario's length
   double speed_limit_kmh = 0.0;  // > 0: no lane faster than this (a slow drive)
+  /// > 0: the route, odometry and detections from this seed, the network (the map) from the
+  /// scenario's seed: many vehicles over one map (lanegeo fleet-sim). Only for -hd styles,
+  /// whose map does not show where each painted dash lies (that phase is the drive's seed).
+  std::uint64_t drive_seed = 0;
 };
 SimulatedDrive simulateScenario(const std::string& name, std::uint64_t seed,
                                 const ScenarioOptions& options);

@@ -1,0 +1,245 @@
+// `lanegeo bench fleet`: how many vehicles at 10 Hz one host sustains (zero drops,
+// end-to-end p99 <= 50 ms), with one fleet shard and with two, on a town-rural and a
+// multi-lane drive; memory per vehicle (RSS growth / vehicles; the map is loaded once per
+// process); and the baseline, one single-vehicle lanegeo-service per vehicle. Every step
+// starts fresh service processes (loopback profile), ramps the vehicles of one
+// `fleet-sim`-style process (fleet_vehicles.hpp) and stops at the first step not sustained.
+// Not a test: the figures depend on the machine and its load (printed).
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <thread>
+
+#include "commands.hpp"
+#include "dds_percentiles.hpp"
+#include "dds_service_process.hpp"
+#include "fleet_status_reader.hpp"
+#include "fleet_vehicles.hpp"
+#include "process_usage.hpp"
+
+namespace lanegeo::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+struct BenchFleetOptions {
+  std::vector<std::string> drives = {"town-rural-hd", "motorway-hd"};
+  std::vector<std::size_t> steps = {8, 16, 24, 32, 48, 64, 96, 128};
+  std::vector<int> shard_counts = {1, 2};
+  double step_s = 10.0;         // driving time per step
+  double rate_hz = 10.0;
+  double p99_limit_ms = 50.0;
+  std::size_t baseline_vehicles = 4;
+  double budget_s = 540.0;      // no new step after this
+  std::string service;          // lanegeo-service (default: beside this executable)
+  std::string work_dir;         // configs and maps (default: a new directory under /tmp)
+  DdsClientOptions dds;
+};
+
+struct StepResult {
+  std::size_t vehicles = 0;
+  FleetRunSummary run;
+  LatencySummary latency;
+  std::uint64_t service_drops = 0;  // lanegeo/fleet/status, every reason
+  double rss_idle_mib = 0.0, rss_mib = 0.0, cpu_s = 0.0, wall_s = 0.0;
+  bool sustained = false;
+};
+
+std::string siblingService() {
+  std::error_code ec;
+  const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+  return (self.parent_path() / "lanegeo-service").string();
+}
+
+std::string profileOf(const BenchFleetOptions& o) {
+  return o.dds.profile_file.empty() ? dds::defaultProfilePath() : o.dds.profile_file;
+}
+
+void writeConfig(const std::string& path, const std::string& map, const std::string& extra) {
+  std::ofstream f(path);
+  f << "service:\n  seed: 1\n  diagnostics_period_s: 1.0\n" << extra << "maps:\n  startup: \"" << map
+    << "\"\n  allowed_dirs:\n    - \"" << fs::path(map).parent_path().string()
+    << "\"\n  projection:\n    type: local\n    origin: {lat: " << kGeneratedNetworkOrigin.lat_deg
+    << ", lon: " << kGeneratedNetworkOrigin.lon_deg << "}\n";
+  if (!f) throw std::runtime_error("cannot write " + path);
+}
+
+std::vector<std::unique_ptr<ServiceProcess>> startServices(const BenchFleetOptions& o, const std::string& map,
+                                                           int shards, std::size_t single_vehicles) {
+  std::vector<std::unique_ptr<ServiceProcess>> out;
+  const unsigned cores = std::max(1U, std::thread::hardware_concurrency());
+  const int n = single_vehicles > 0 ? static_cast<int>(single_vehicles) : shards;
+  for (int k = 0; k < n; ++k) {
+    const std::string cfg = o.work_dir + "/service-" + std::to_string(k) + ".yaml";
+    std::vector<std::string> args = {"--config", cfg, "--domain", std::to_string(o.dds.domain_id), "--dds-profile",
+                                     profileOf(o)};
+    if (single_vehicles > 0) {
+      writeConfig(cfg, map, "");
+      args.insert(args.end(), {"--namespace", "car" + std::to_string(k)});
+    } else {
+      const unsigned workers = std::max(1U, cores / static_cast<unsigned>(shards));
+      writeConfig(cfg, map, "  workers: " + std::to_string(workers) + "\n  fleet:\n    enabled: true\n    shard_id: shard-" +
+                                std::to_string(k) + "\n    idle_timeout_s: 120\n");
+    }
+    out.push_back(std::make_unique<ServiceProcess>(o.service, args));
+  }
+  return out;
+}
+
+StepResult runStep(const BenchFleetOptions& o, const FleetDrives& all, const std::string& map, int shards,
+                   std::size_t vehicles, bool baseline) {
+  StepResult r;
+  r.vehicles = vehicles;
+  FleetDrives fleet;
+  fleet.name = all.name;
+  fleet.drives.assign(all.drives.begin(), all.drives.begin() + static_cast<std::ptrdiff_t>(vehicles));
+  auto services = startServices(o, map, shards, baseline ? vehicles : 0);
+  const auto participant = makeClientParticipant(o.dds, "lanegeo_bench_fleet");
+  FleetStatusReader status(*participant);
+  // Ready: each shard's first summary (its map is loaded); the single-vehicle services:
+  // the vehicles' own discovery wait.
+  if (!baseline) {
+    status.waitFor([&](const auto& m) { return m.size() >= static_cast<std::size_t>(shards); }, std::chrono::seconds(60));
+  } else {
+    std::this_thread::sleep_for(std::chrono::seconds(3));
+  }
+  for (auto& s : services) r.rss_idle_mib += residentMiB(s->pid());
+  double cpu0 = 0.0;
+  for (auto& s : services) cpu0 += cpuSeconds(s->pid());
+  FleetRunSettings settings;
+  settings.replay.frames_per_s = o.rate_hz;
+  settings.replay.max_frames = static_cast<std::size_t>(o.step_s * o.rate_hz);
+  settings.discovery_timeout = std::chrono::milliseconds(60000);
+  const auto start = Clock::now();
+  const auto runs = runFleetVehicles(o.dds, fleet, settings);
+  r.wall_s = std::chrono::duration<double>(Clock::now() - start).count();
+  for (auto& s : services) {
+    r.rss_mib += residentMiB(s->pid());
+    r.cpu_s += cpuSeconds(s->pid());
+  }
+  r.cpu_s -= cpu0;
+  if (!baseline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(1200));  // the last period's summary
+    for (const auto& [id, m] : status.latest()) {
+      r.service_drops += m.dropped_queue_overflow() + m.dropped_no_odometry() + m.dropped_odometry_not_covered() +
+                         m.dropped_odometry_too_old() + m.dropped_odometry_gap() + m.dropped_invalid_stamp() +
+                         m.dropped_out_of_order() + m.dropped_invalid_prior() + m.dropped_internal_error();
+    }
+  }
+  for (auto& s : services) s->stop();
+  r.run = summarizeFleetRun(runs);
+  r.latency = summarizeLatency(r.run.latency_ms);
+  r.sustained = r.run.failed == 0 && r.run.lost() == 0 && r.service_drops == 0 && r.run.frames_sent > 0 &&
+                r.latency.p99_ms <= o.p99_limit_ms;
+  return r;
+}
+
+void printStep(const std::string& label, const StepResult& r) {
+  const double n = static_cast<double>(r.vehicles);
+  std::cout << std::fixed << std::setprecision(1) << std::left << std::setw(22) << label << std::right
+            << std::setw(5) << r.vehicles << std::setw(7) << r.run.frames_sent << std::setw(6)
+            << r.run.lost() + r.service_drops << std::setw(8) << r.latency.p50_ms << std::setw(8)
+            << r.latency.p99_ms << std::setw(8) << 100.0 * r.cpu_s / std::max(r.wall_s, 1e-9) << std::setw(9)
+            << r.rss_idle_mib << std::setw(9) << r.rss_mib << std::setprecision(2) << std::setw(8)
+            << (r.rss_mib - r.rss_idle_mib) / n << "  " << (r.sustained ? "yes" : "no") << "   load "
+            << loadAverage() << "\n"
+            << std::flush;
+}
+
+void printHeader() {
+  std::cout << std::left << std::setw(22) << "step" << std::right << std::setw(5) << "veh" << std::setw(7) << "frames"
+            << std::setw(6) << "lost" << std::setw(8) << "p50 ms" << std::setw(8) << "p99 ms" << std::setw(8) << "CPU %"
+            << std::setw(9) << "idle MiB" << std::setw(9) << "RSS MiB" << std::setw(8) << "MiB/veh" << "  sustained\n";
+}
+
+int runBenchFleet(BenchFleetOptions o) {
+  if (o.service.empty()) o.service = siblingService();
+  if (o.work_dir.empty()) o.work_dir = (fs::temp_directory_path() / ("lanegeo-bench-fleet-" + std::to_string(getpid()))).string();
+  fs::create_directories(o.work_dir);
+  const auto t0 = Clock::now();
+  auto over_budget = [&] { return std::chrono::duration<double>(Clock::now() - t0).count() > o.budget_s; };
+  std::cout << "bench fleet: " << o.rate_hz << " Hz per vehicle, " << o.step_s << " s per step, sustained = zero drops and "
+            << "end-to-end p99 <= " << o.p99_limit_ms << " ms; " << std::thread::hardware_concurrency()
+            << " cores, load " << loadAverage() << " (shared machine: other processes take CPU too; the vehicles' "
+            << "process runs on the same host)\n";
+  std::vector<std::string> summary;
+  for (const auto& name : o.drives) {
+    FleetDriveOptions d;
+    d.scenario = name;
+    d.km = 0.036 * o.step_s + 0.1;
+    const std::size_t max_vehicles = std::max(o.steps.back(), o.baseline_vehicles);
+    const FleetDrives fleet = simulateFleetDrives(d, max_vehicles);
+    const std::string map = o.work_dir + "/" + name + "/map.osm";
+    fs::create_directories(fs::path(map).parent_path());
+    writeFleetMap(fleet, map);
+    std::cout << "\n" << name << ": " << max_vehicles << " drives simulated\n";
+    printHeader();
+    for (const int shards : o.shard_counts) {
+      std::size_t best = 0;
+      StepResult best_step;
+      for (const std::size_t n : o.steps) {
+        if (over_budget()) break;
+        const StepResult r = runStep(o, fleet, map, shards, n, false);
+        printStep(name + " " + std::to_string(shards) + " shard" + (shards > 1 ? "s" : ""), r);
+        if (!r.sustained) break;
+        best = n;
+        best_step = r;
+      }
+      std::ostringstream line;
+      line << std::fixed << std::setprecision(2) << name << ", " << shards << " shard(s): " << best
+           << " vehicles sustained";
+      if (best > 0)
+        line << " (p99 " << best_step.latency.p99_ms << " ms, " << (best_step.rss_mib - best_step.rss_idle_mib) / static_cast<double>(best)
+             << " MiB per vehicle over " << best_step.rss_idle_mib << " MiB idle, "
+             << best_step.cpu_s / best_step.wall_s / static_cast<double>(best) * 100.0 << " % of a core per vehicle, "
+             << static_cast<double>(shards) / static_cast<double>(best) << " service participants per vehicle)";
+      summary.push_back(line.str());
+    }
+    if (o.baseline_vehicles > 0 && name == o.drives.front() && !over_budget()) {
+      const StepResult r = runStep(o, fleet, map, 0, o.baseline_vehicles, true);
+      printStep(name + " single-vehicle", r);
+      const double n = static_cast<double>(r.vehicles);
+      std::ostringstream line;
+      line << std::fixed << std::setprecision(2) << name << ", baseline: " << r.vehicles
+           << " single-vehicle services, " << (r.sustained ? "sustained" : "NOT sustained") << " (p99 "
+           << r.latency.p99_ms << " ms), " << r.rss_mib / n << " MiB per vehicle, " << r.cpu_s / r.wall_s / n * 100.0
+           << " % of a core per vehicle, 1 service participant per vehicle";
+      summary.push_back(line.str());
+    }
+  }
+  std::cout << "\nsummary (load " << loadAverage() << ", " << std::setprecision(0)
+            << std::chrono::duration<double>(Clock::now() - t0).count() << " s):\n";
+  for (const auto& s : summary) std::cout << "  " << s << "\n";
+  return 0;
+}
+
+}  // namespace
+
+void addBenchFleetCommand(CLI::App& app) {
+  const auto existing = app.get_subcommands([](CLI::App* a) { return a->get_name() == "bench"; });
+  CLI::App* bench = existing.empty() ? app.add_subcommand("bench", "Benchmarks") : existing.front();
+  bench->require_subcommand(1);
+  auto o = std::make_shared<BenchFleetOptions>();
+  o->dds.domain_id = 150 + static_cast<std::uint32_t>(getpid() % 80);  // not another run's
+  auto* cmd = bench->add_subcommand(
+      "fleet", "Vehicles one host sustains with lanegeo-service --fleet (1 and 2 shards) and the single-vehicle baseline");
+  cmd->add_option("--drives", o->drives, "-hd scenarios to drive")->delimiter(',')->capture_default_str();
+  cmd->add_option("--steps", o->steps, "Vehicle counts of the ramp")->delimiter(',')->capture_default_str();
+  cmd->add_option("--shards", o->shard_counts, "Shard counts on this host")->delimiter(',')->capture_default_str();
+  cmd->add_option("--step-s", o->step_s, "Seconds of driving per step")->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_option("--rate", o->rate_hz, "Frames per second per vehicle")->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_option("--p99-ms", o->p99_limit_ms, "End-to-end p99 limit of a sustained step")->capture_default_str();
+  cmd->add_option("--baseline-vehicles", o->baseline_vehicles, "Single-vehicle services of the baseline (0: none)")
+      ->capture_default_str();
+  cmd->add_option("--budget-s", o->budget_s, "No new step after this long")->capture_default_str();
+  cmd->add_option("--service", o->service, "lanegeo-service executable (default: beside lanegeo)");
+  cmd->add_option("--work-dir", o->work_dir, "Configs and maps (default: a new directory in /tmp)");
+  addDdsClientOptions(*cmd, o->dds);
+  cmd->callback([o] { throw CliExit{runBenchFleet(*o)}; });
+}
+
+}  // namespace lanegeo::cli

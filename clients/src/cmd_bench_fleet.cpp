@@ -33,6 +33,7 @@ struct BenchFleetOptions {
   double step_s = 10.0;         // driving time per step
   double rate_hz = 10.0;
   double p99_limit_ms = 50.0;
+  double warmup_s = 3.0;        // each vehicle's first seconds: out of the steady p99
   std::size_t baseline_vehicles = 4;
   double budget_s = 540.0;      // no new step after this
   std::string service;          // lanegeo-service (default: beside this executable)
@@ -43,7 +44,10 @@ struct BenchFleetOptions {
 struct StepResult {
   std::size_t vehicles = 0;
   FleetRunSummary run;
-  LatencySummary latency;
+  LatencySummary latency;         // every frame
+  LatencySummary steady;          // after each vehicle's warm-up
+  double service_p99_ms = 0.0;    // the worst period's receipt -> pose p99 (lanegeo/fleet/status)
+  double processing_p99_ms = 0.0; // the worst period's method p99
   std::uint64_t service_drops = 0;  // lanegeo/fleet/status, every reason
   double rss_idle_mib = 0.0, rss_mib = 0.0, cpu_s = 0.0, wall_s = 0.0;
   bool sustained = false;
@@ -71,6 +75,7 @@ void writeConfig(const std::string& path, const std::string& map, const std::str
 std::vector<std::unique_ptr<ServiceProcess>> startServices(const BenchFleetOptions& o, const std::string& map,
                                                            int shards, std::size_t single_vehicles) {
   std::vector<std::unique_ptr<ServiceProcess>> out;
+  const std::string log = o.work_dir + "/services.log";
   const unsigned cores = std::max(1U, std::thread::hardware_concurrency());
   const int n = single_vehicles > 0 ? static_cast<int>(single_vehicles) : shards;
   for (int k = 0; k < n; ++k) {
@@ -85,7 +90,7 @@ std::vector<std::unique_ptr<ServiceProcess>> startServices(const BenchFleetOptio
       writeConfig(cfg, map, "  workers: " + std::to_string(workers) + "\n  fleet:\n    enabled: true\n    shard_id: shard-" +
                                 std::to_string(k) + "\n    idle_timeout_s: 120\n");
     }
-    out.push_back(std::make_unique<ServiceProcess>(o.service, args));
+    out.push_back(std::make_unique<ServiceProcess>(o.service, args, log));
   }
   return out;
 }
@@ -114,6 +119,7 @@ StepResult runStep(const BenchFleetOptions& o, const FleetDrives& all, const std
   settings.replay.frames_per_s = o.rate_hz;
   settings.replay.max_frames = static_cast<std::size_t>(o.step_s * o.rate_hz);
   settings.discovery_timeout = std::chrono::milliseconds(60000);
+  const std::size_t history_before = status.history().size();
   const auto start = Clock::now();
   const auto runs = runFleetVehicles(o.dds, fleet, settings);
   r.wall_s = std::chrono::duration<double>(Clock::now() - start).count();
@@ -124,6 +130,11 @@ StepResult runStep(const BenchFleetOptions& o, const FleetDrives& all, const std
   r.cpu_s -= cpu0;
   if (!baseline) {
     std::this_thread::sleep_for(std::chrono::milliseconds(1200));  // the last period's summary
+    const auto history = status.history();
+    for (std::size_t k = history_before; k < history.size(); ++k) {
+      r.service_p99_ms = std::max(r.service_p99_ms, history[k].latency_p99_ms());
+      r.processing_p99_ms = std::max(r.processing_p99_ms, history[k].processing_p99_ms());
+    }
     for (const auto& [id, m] : status.latest()) {
       r.service_drops += m.dropped_queue_overflow() + m.dropped_no_odometry() + m.dropped_odometry_not_covered() +
                          m.dropped_odometry_too_old() + m.dropped_odometry_gap() + m.dropped_invalid_stamp() +
@@ -131,10 +142,11 @@ StepResult runStep(const BenchFleetOptions& o, const FleetDrives& all, const std
     }
   }
   for (auto& s : services) s->stop();
-  r.run = summarizeFleetRun(runs);
+  r.run = summarizeFleetRun(runs, static_cast<std::size_t>(o.warmup_s * o.rate_hz));
   r.latency = summarizeLatency(r.run.latency_ms);
+  r.steady = summarizeLatency(r.run.steady_latency_ms);
   r.sustained = r.run.failed == 0 && r.run.lost() == 0 && r.service_drops == 0 && r.run.frames_sent > 0 &&
-                r.latency.p99_ms <= o.p99_limit_ms;
+                r.steady.p99_ms <= o.p99_limit_ms;
   return r;
 }
 
@@ -143,7 +155,8 @@ void printStep(const std::string& label, const StepResult& r) {
   std::cout << std::fixed << std::setprecision(1) << std::left << std::setw(22) << label << std::right
             << std::setw(5) << r.vehicles << std::setw(7) << r.run.frames_sent << std::setw(6)
             << r.run.lost() + r.service_drops << std::setw(8) << r.latency.p50_ms << std::setw(8)
-            << r.latency.p99_ms << std::setw(8) << 100.0 * r.cpu_s / std::max(r.wall_s, 1e-9) << std::setw(9)
+            << r.latency.p99_ms << std::setw(8) << r.steady.p99_ms << std::setw(8) << r.service_p99_ms
+            << std::setw(8) << r.processing_p99_ms << std::setw(8) << 100.0 * r.cpu_s / std::max(r.wall_s, 1e-9) << std::setw(9)
             << r.rss_idle_mib << std::setw(9) << r.rss_mib << std::setprecision(2) << std::setw(8)
             << (r.rss_mib - r.rss_idle_mib) / n << "  " << (r.sustained ? "yes" : "no") << "   load "
             << loadAverage() << "\n"
@@ -152,7 +165,8 @@ void printStep(const std::string& label, const StepResult& r) {
 
 void printHeader() {
   std::cout << std::left << std::setw(22) << "step" << std::right << std::setw(5) << "veh" << std::setw(7) << "frames"
-            << std::setw(6) << "lost" << std::setw(8) << "p50 ms" << std::setw(8) << "p99 ms" << std::setw(8) << "CPU %"
+            << std::setw(6) << "lost" << std::setw(8) << "p50" << std::setw(8) << "p99" << std::setw(8) << "p99 st"
+            << std::setw(8) << "svc p99" << std::setw(8) << "alg p99" << std::setw(8) << "CPU %"
             << std::setw(9) << "idle MiB" << std::setw(9) << "RSS MiB" << std::setw(8) << "MiB/veh" << "  sustained\n";
 }
 
@@ -164,7 +178,8 @@ int runBenchFleet(BenchFleetOptions o) {
   auto over_budget = [&] { return std::chrono::duration<double>(Clock::now() - t0).count() > o.budget_s; };
   std::cout << "bench fleet: " << o.rate_hz << " Hz per vehicle, " << o.step_s << " s per step, sustained = zero drops and "
             << "end-to-end p99 <= " << o.p99_limit_ms << " ms; " << std::thread::hardware_concurrency()
-            << " cores, load " << loadAverage() << " (shared machine: other processes take CPU too; the vehicles' "
+            << " cores, load " << loadAverage() << "; latencies in ms (p99 st: after each vehicle's first " << o.warmup_s
+            << " s; svc: receipt -> pose in the service, alg: the method, worst period of lanegeo/fleet/status)" << " (shared machine: other processes take CPU too; the vehicles' "
             << "process runs on the same host)\n";
   std::vector<std::string> summary;
   for (const auto& name : o.drives) {
@@ -193,7 +208,7 @@ int runBenchFleet(BenchFleetOptions o) {
       line << std::fixed << std::setprecision(2) << name << ", " << shards << " shard(s): " << best
            << " vehicles sustained";
       if (best > 0)
-        line << " (p99 " << best_step.latency.p99_ms << " ms, " << (best_step.rss_mib - best_step.rss_idle_mib) / static_cast<double>(best)
+        line << " (p99 " << best_step.steady.p99_ms << " ms after warm-up, " << best_step.latency.p99_ms << " ms all, " << (best_step.rss_mib - best_step.rss_idle_mib) / static_cast<double>(best)
              << " MiB per vehicle over " << best_step.rss_idle_mib << " MiB idle, "
              << best_step.cpu_s / best_step.wall_s / static_cast<double>(best) * 100.0 << " % of a core per vehicle, "
              << static_cast<double>(shards) / static_cast<double>(best) << " service participants per vehicle)";
@@ -206,7 +221,7 @@ int runBenchFleet(BenchFleetOptions o) {
       std::ostringstream line;
       line << std::fixed << std::setprecision(2) << name << ", baseline: " << r.vehicles
            << " single-vehicle services, " << (r.sustained ? "sustained" : "NOT sustained") << " (p99 "
-           << r.latency.p99_ms << " ms), " << r.rss_mib / n << " MiB per vehicle, " << r.cpu_s / r.wall_s / n * 100.0
+           << r.steady.p99_ms << " ms after warm-up, " << r.latency.p99_ms << " ms all), " << r.rss_mib / n << " MiB per vehicle, " << r.cpu_s / r.wall_s / n * 100.0
            << " % of a core per vehicle, 1 service participant per vehicle";
       summary.push_back(line.str());
     }
@@ -233,6 +248,8 @@ void addBenchFleetCommand(CLI::App& app) {
   cmd->add_option("--step-s", o->step_s, "Seconds of driving per step")->check(CLI::PositiveNumber)->capture_default_str();
   cmd->add_option("--rate", o->rate_hz, "Frames per second per vehicle")->check(CLI::PositiveNumber)->capture_default_str();
   cmd->add_option("--p99-ms", o->p99_limit_ms, "End-to-end p99 limit of a sustained step")->capture_default_str();
+  cmd->add_option("--warmup-s", o->warmup_s, "Each vehicle's first seconds, left out of the steady p99")
+      ->capture_default_str();
   cmd->add_option("--baseline-vehicles", o->baseline_vehicles, "Single-vehicle services of the baseline (0: none)")
       ->capture_default_str();
   cmd->add_option("--budget-s", o->budget_s, "No new step after this long")->capture_default_str();

@@ -1,6 +1,7 @@
 #include "dds_service_process.hpp"
 
 #include <signal.h>
+#include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -20,7 +21,7 @@ int exitCodeOf(int status) {
 }  // namespace
 
 ServiceProcess::ServiceProcess(const std::string& executable,
-                               const std::vector<std::string>& arguments) {
+                               const std::vector<std::string>& arguments, const std::string& log) {
   std::vector<std::string> args;
   args.push_back(executable);
   args.insert(args.end(), arguments.begin(), arguments.end());
@@ -30,6 +31,14 @@ ServiceProcess::ServiceProcess(const std::string& executable,
   pid_ = fork();
   if (pid_ < 0) throw std::runtime_error(std::string("fork: ") + std::strerror(errno));
   if (pid_ == 0) {
+    if (!log.empty()) {
+      const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+      if (fd >= 0) {
+        dup2(fd, STDOUT_FILENO);
+        dup2(fd, STDERR_FILENO);
+        close(fd);
+      }
+    }
     execv(executable.c_str(), argv.data());
     _exit(127);  // exec failed
   }

@@ -13,7 +13,9 @@ namespace lanegeo::cli {
 class ServiceProcess {
  public:
   /// Starts `executable` with `arguments`; throws std::runtime_error when fork/exec fails.
-  ServiceProcess(const std::string& executable, const std::vector<std::string>& arguments);
+  /// `log` non-empty: the child's stdout and stderr go to that file (appended).
+  ServiceProcess(const std::string& executable, const std::vector<std::string>& arguments,
+                 const std::string& log = "");
   ~ServiceProcess();  // stop() if still running
   ServiceProcess(const ServiceProcess&) = delete;
   ServiceProcess& operator=(const ServiceProcess&) = delete;

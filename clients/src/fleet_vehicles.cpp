@@ -5,6 +5,7 @@
 #include <mutex>
 #include <stdexcept>
 #include <thread>
+#include <unordered_set>
 
 #include "dds_replay_input.hpp"
 #include "dds_service_link.hpp"
@@ -139,7 +140,7 @@ std::vector<VehicleRun> runFleetVehicles(const DdsClientOptions& dds, const Flee
   return runs;
 }
 
-FleetRunSummary summarizeFleetRun(const std::vector<VehicleRun>& runs) {
+FleetRunSummary summarizeFleetRun(const std::vector<VehicleRun>& runs, std::size_t warmup_frames) {
   FleetRunSummary sum;
   sum.vehicles = runs.size();
   for (const auto& r : runs) {
@@ -150,6 +151,12 @@ FleetRunSummary summarizeFleetRun(const std::vector<VehicleRun>& runs) {
     sum.timed_out += r.replay.timed_out;
     sum.write_failures += r.replay.write_failures;
     sum.latency_ms.insert(sum.latency_ms.end(), r.replay.latency_ms.begin(), r.replay.latency_ms.end());
+    const auto& keys = r.replay.frame_keys;
+    const std::unordered_set<std::int64_t> warmup(keys.begin(), keys.begin() + static_cast<std::ptrdiff_t>(
+                                                                               std::min(warmup_frames, keys.size())));
+    for (std::size_t i = 0; i < r.replay.latency_ms.size(); ++i) {
+      if (warmup.count(r.replay.latency_keys[i]) == 0) sum.steady_latency_ms.push_back(r.replay.latency_ms[i]);
+    }
   }
   return sum;
 }

@@ -71,9 +71,12 @@ struct FleetRunSummary {
   std::size_t timed_out = 0;           // neither pose nor status in time (open loop: no pose)
   std::size_t write_failures = 0;
   std::vector<double> latency_ms;      // every frame's publish -> pose, all vehicles
+  std::vector<double> steady_latency_ms;  // the same without each vehicle's first warm-up frames
   /// Frames sent that got no pose (dropped, lost or late) plus write failures.
   std::size_t lost() const { return frames_sent - poses_received + write_failures; }
 };
-FleetRunSummary summarizeFleetRun(const std::vector<VehicleRun>& runs);
+/// `warmup_frames`: the frames each vehicle sent first that steady_latency_ms leaves out
+/// (its track's start-up: a large search area, every vehicle at once).
+FleetRunSummary summarizeFleetRun(const std::vector<VehicleRun>& runs, std::size_t warmup_frames = 0);
 
 }  // namespace lanegeo::cli

@@ -27,6 +27,17 @@ namespace {
 namespace fdds = eprosima::fastdds::dds;
 namespace rtps = eprosima::fastrtps::rtps;
 
+/// A vehicle's endpoints allocate their samples on demand and reuse them
+/// (DYNAMIC_REUSABLE) instead of preallocating every KEEP_LAST slot
+/// (PREALLOCATED_WITH_REALLOC, the single-vehicle service's and rmw_fastrtps's policy): a
+/// fleet has hundreds of them. `lanegeo fleet-sim`, 16 vehicles on town-rural-hd: 5.7 ->
+/// 3.7 MiB of RSS per vehicle (2026-12-17); the policy is local, not matched with peers.
+template <class Qos>
+Qos onDemand(Qos q) {
+  q.endpoint().history_memory_policy = rtps::DYNAMIC_REUSABLE_MEMORY_MODE;
+  return q;
+}
+
 /// Reports remote lane_markings writers of the LaneMarkingArray type.
 class DiscoveryListener : public fdds::DomainParticipantListener {
  public:
@@ -68,23 +79,23 @@ class VehicleNode : public SessionOutput {
           if (f) f(fromInitialPoseMsg(m));
         });
     std::lock_guard<std::mutex> lock(mutex_);
-    pose_writer_ = &p.createWriter(p.topic<PoseType>(t.pose), dds::poseWriterQos());
+    pose_writer_ = &p.createWriter(p.topic<PoseType>(t.pose), onDemand(dds::poseWriterQos()));
     status_writer_ = &p.createWriter(p.topic<lanegeo_msgs::msg::LocalizationStatusPubSubType>(t.status),
-                                     dds::statusWriterQos());
+                                     onDemand(dds::statusWriterQos()));
     if (config.frames.publish != TfPublish::Off) {
       topics_.push_back(t.tf);
-      tf_writer_ = &p.createWriter(p.topic<tf2_msgs::msg::TFMessagePubSubType>(t.tf), dds::tfWriterQos());
+      tf_writer_ = &p.createWriter(p.topic<tf2_msgs::msg::TFMessagePubSubType>(t.tf), onDemand(dds::tfWriterQos()));
     }
     if (config.markers.enabled) {
       topics_.push_back(t.markers);
       markers_writer_ = &p.createWriter(p.topic<visualization_msgs::msg::MarkerArrayPubSubType>(t.markers),
-                                        dds::markersWriterQos());
+                                        onDemand(dds::markersWriterQos()));
     }
     odometry_reader_ = &p.createReader(p.topic<nav_msgs::msg::OdometryPubSubType>(t.odometry),
-                                       dds::odometryReaderQos(input), odometry_listener_.get());
+                                       onDemand(dds::odometryReaderQos(input)), odometry_listener_.get());
     markings_reader_ = &p.createReader(p.topic<lanegeo_msgs::msg::LaneMarkingArrayPubSubType>(t.lane_markings),
-                                       dds::laneMarkingsReaderQos(input), markings_listener_.get());
-    initial_pose_reader_ = &p.createReader(p.topic<PoseType>(t.initialpose), dds::initialPoseReaderQos(),
+                                       onDemand(dds::laneMarkingsReaderQos(input)), markings_listener_.get());
+    initial_pose_reader_ = &p.createReader(p.topic<PoseType>(t.initialpose), onDemand(dds::initialPoseReaderQos()),
                                            initial_pose_listener_.get());
   }
   ~VehicleNode() override {

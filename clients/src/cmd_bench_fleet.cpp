@@ -11,6 +11,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <map>
 #include <thread>
 
 #include "commands.hpp"
@@ -49,6 +50,7 @@ struct StepResult {
   double service_p99_ms = 0.0;    // the worst period's receipt -> pose p99 (lanegeo/fleet/status)
   double processing_p99_ms = 0.0; // the worst period's method p99
   std::uint64_t service_drops = 0;  // lanegeo/fleet/status, every reason
+  std::string drop_reasons;         // the non-zero ones, "queue_overflow 12, ..."
   double rss_idle_mib = 0.0, rss_mib = 0.0, cpu_s = 0.0, wall_s = 0.0;
   bool sustained = false;
 };
@@ -135,10 +137,21 @@ StepResult runStep(const BenchFleetOptions& o, const FleetDrives& all, const std
       r.service_p99_ms = std::max(r.service_p99_ms, history[k].latency_p99_ms());
       r.processing_p99_ms = std::max(r.processing_p99_ms, history[k].processing_p99_ms());
     }
+    std::map<std::string, std::uint64_t> reasons;
     for (const auto& [id, m] : status.latest()) {
-      r.service_drops += m.dropped_queue_overflow() + m.dropped_no_odometry() + m.dropped_odometry_not_covered() +
-                         m.dropped_odometry_too_old() + m.dropped_odometry_gap() + m.dropped_invalid_stamp() +
-                         m.dropped_out_of_order() + m.dropped_invalid_prior() + m.dropped_internal_error();
+      reasons["queue_overflow"] += m.dropped_queue_overflow();
+      reasons["no_odometry"] += m.dropped_no_odometry();
+      reasons["odometry_not_covered"] += m.dropped_odometry_not_covered();
+      reasons["odometry_too_old"] += m.dropped_odometry_too_old();
+      reasons["odometry_gap"] += m.dropped_odometry_gap();
+      reasons["invalid_stamp"] += m.dropped_invalid_stamp();
+      reasons["out_of_order"] += m.dropped_out_of_order();
+      reasons["invalid_prior"] += m.dropped_invalid_prior();
+      reasons["internal_error"] += m.dropped_internal_error();
+    }
+    for (const auto& [reason, n] : reasons) {
+      r.service_drops += n;
+      if (n > 0) r.drop_reasons += (r.drop_reasons.empty() ? "" : ", ") + reason + " " + std::to_string(n);
     }
   }
   for (auto& s : services) s->stop();
@@ -159,8 +172,13 @@ void printStep(const std::string& label, const StepResult& r) {
             << std::setw(8) << r.processing_p99_ms << std::setw(8) << 100.0 * r.cpu_s / std::max(r.wall_s, 1e-9) << std::setw(9)
             << r.rss_idle_mib << std::setw(9) << r.rss_mib << std::setprecision(2) << std::setw(8)
             << (r.rss_mib - r.rss_idle_mib) / n << "  " << (r.sustained ? "yes" : "no") << "   load "
-            << loadAverage() << "\n"
-            << std::flush;
+            << loadAverage() << "\n";
+  if (r.run.lost() > 0 || r.service_drops > 0) {
+    std::cout << "    lost: " << r.run.lost() << " frames without a pose at the vehicles (" << r.run.timed_out
+              << " timed out, " << r.run.write_failures << " write failures); the service dropped "
+              << r.service_drops << (r.drop_reasons.empty() ? "" : " (" + r.drop_reasons + ")") << "\n";
+  }
+  std::cout << std::flush;
 }
 
 void printHeader() {

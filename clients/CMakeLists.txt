@@ -18,7 +18,8 @@ if(LANEGEO_WITH_DDS)
     src/cmd_bench_dds.cpp src/dds_client.cpp src/dds_service_link.cpp src/dds_replayer.cpp
     src/dds_replay_input.cpp src/dds_load_map_client.cpp src/dds_print.cpp
     src/dds_service_process.cpp
-    src/cmd_fleet_sim.cpp src/cmd_bench_fleet.cpp src/fleet_vehicles.cpp src/fleet_status_reader.cpp
+    src/cmd_fleet_sim.cpp src/cmd_bench_fleet.cpp src/bench_fleet_services.cpp src/bench_fleet_failover.cpp
+    src/fleet_vehicles.cpp src/fleet_status_reader.cpp
     src/process_usage.cpp)
   target_link_libraries(lanegeo PRIVATE lanegeo_dds)
   target_compile_definitions(lanegeo PRIVATE LANEGEO_WITH_DDS)

@@ -7,16 +7,18 @@
 // Not a test: the figures depend on the machine and its load (printed).
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <map>
+#include <sstream>
 #include <thread>
 
 #include "commands.hpp"
 #include "dds_percentiles.hpp"
-#include "dds_service_process.hpp"
+#include "bench_fleet.hpp"
 #include "fleet_status_reader.hpp"
 #include "fleet_vehicles.hpp"
 #include "process_usage.hpp"
@@ -26,21 +28,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
-
-struct BenchFleetOptions {
-  std::vector<std::string> drives = {"town-rural-hd", "motorway-hd"};
-  std::vector<std::size_t> steps = {8, 16, 24, 32, 48, 64, 96, 128};
-  std::vector<int> shard_counts = {1, 2};
-  double step_s = 10.0;         // driving time per step
-  double rate_hz = 10.0;
-  double p99_limit_ms = 50.0;
-  double warmup_s = 3.0;        // each vehicle's first seconds: out of the steady p99
-  std::size_t baseline_vehicles = 4;
-  double budget_s = 540.0;      // no new step after this
-  std::string service;          // lanegeo-service (default: beside this executable)
-  std::string work_dir;         // configs and maps (default: a new directory under /tmp)
-  DdsClientOptions dds;
-};
 
 struct StepResult {
   std::size_t vehicles = 0;
@@ -55,48 +42,6 @@ struct StepResult {
   bool sustained = false;
 };
 
-std::string siblingService() {
-  std::error_code ec;
-  const fs::path self = fs::read_symlink("/proc/self/exe", ec);
-  return (self.parent_path() / "lanegeo-service").string();
-}
-
-std::string profileOf(const BenchFleetOptions& o) {
-  return o.dds.profile_file.empty() ? dds::defaultProfilePath() : o.dds.profile_file;
-}
-
-void writeConfig(const std::string& path, const std::string& map, const std::string& extra) {
-  std::ofstream f(path);
-  f << "service:\n  seed: 1\n  diagnostics_period_s: 1.0\n" << extra << "maps:\n  startup: \"" << map
-    << "\"\n  allowed_dirs:\n    - \"" << fs::path(map).parent_path().string()
-    << "\"\n  projection:\n    type: local\n    origin: {lat: " << kGeneratedNetworkOrigin.lat_deg
-    << ", lon: " << kGeneratedNetworkOrigin.lon_deg << "}\n";
-  if (!f) throw std::runtime_error("cannot write " + path);
-}
-
-std::vector<std::unique_ptr<ServiceProcess>> startServices(const BenchFleetOptions& o, const std::string& map,
-                                                           int shards, std::size_t single_vehicles) {
-  std::vector<std::unique_ptr<ServiceProcess>> out;
-  const std::string log = o.work_dir + "/services.log";
-  const unsigned cores = std::max(1U, std::thread::hardware_concurrency());
-  const int n = single_vehicles > 0 ? static_cast<int>(single_vehicles) : shards;
-  for (int k = 0; k < n; ++k) {
-    const std::string cfg = o.work_dir + "/service-" + std::to_string(k) + ".yaml";
-    std::vector<std::string> args = {"--config", cfg, "--domain", std::to_string(o.dds.domain_id), "--dds-profile",
-                                     profileOf(o)};
-    if (single_vehicles > 0) {
-      writeConfig(cfg, map, "");
-      args.insert(args.end(), {"--namespace", "car" + std::to_string(k)});
-    } else {
-      const unsigned workers = std::max(1U, cores / static_cast<unsigned>(shards));
-      writeConfig(cfg, map, "  workers: " + std::to_string(workers) + "\n  fleet:\n    enabled: true\n    shard_id: shard-" +
-                                std::to_string(k) + "\n    idle_timeout_s: 120\n");
-    }
-    out.push_back(std::make_unique<ServiceProcess>(o.service, args, log));
-  }
-  return out;
-}
-
 StepResult runStep(const BenchFleetOptions& o, const FleetDrives& all, const std::string& map, int shards,
                    std::size_t vehicles, bool baseline) {
   StepResult r;
@@ -104,7 +49,9 @@ StepResult runStep(const BenchFleetOptions& o, const FleetDrives& all, const std
   FleetDrives fleet;
   fleet.name = all.name;
   fleet.drives.assign(all.drives.begin(), all.drives.begin() + static_cast<std::ptrdiff_t>(vehicles));
-  auto services = startServices(o, map, shards, baseline ? vehicles : 0);
+  std::vector<std::unique_ptr<ServiceProcess>> services;
+  for (int k = 0; k < (baseline ? static_cast<int>(vehicles) : shards); ++k)
+    services.push_back(startService(o, map, k, baseline ? 0 : shards));
   const auto participant = makeClientParticipant(o.dds, "lanegeo_bench_fleet");
   FleetStatusReader status(*participant);
   // Ready: each shard's first summary (its map is loaded); the single-vehicle services:
@@ -244,6 +191,20 @@ int runBenchFleet(BenchFleetOptions o) {
       summary.push_back(line.str());
     }
   }
+  if (o.failover_kills > 0 && !o.drives.empty() && !over_budget()) {
+    std::cout << "\nfailover: 2 shards, " << o.failover_vehicles << " vehicles of " << o.drives.front() << ", "
+              << o.failover_kills << " kills -9 (load " << loadAverage() << ")\n" << std::flush;
+    const FailoverFigures f = runFailover(o, o.drives.front());
+    std::vector<double> gaps = f.gaps_s;
+    std::sort(gaps.begin(), gaps.end());
+    std::ostringstream line;
+    line << std::fixed << std::setprecision(2) << "failover (last pose of the dead shard -> first of the survivor): "
+         << gaps.size() << " vehicle outages over " << f.kills << " kills";
+    if (!gaps.empty()) line << ", p50 " << nearestRank(gaps, 50) << " s, max " << gaps.back() << " s";
+    line << " (" << f.unmatched_gaps << " other gaps > 0.25 s)";
+    std::cout << line.str() << "\n";
+    summary.push_back(line.str());
+  }
   std::cout << "\nsummary (load " << loadAverage() << ", " << std::setprecision(0)
             << std::chrono::duration<double>(Clock::now() - t0).count() << " s):\n";
   for (const auto& s : summary) std::cout << "  " << s << "\n";
@@ -270,6 +231,8 @@ void addBenchFleetCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--baseline-vehicles", o->baseline_vehicles, "Single-vehicle services of the baseline (0: none)")
       ->capture_default_str();
+  cmd->add_option("--failover-kills", o->failover_kills, "Kills of the failover part (0: none)")->capture_default_str();
+  cmd->add_option("--failover-vehicles", o->failover_vehicles, "Vehicles of the failover part")->capture_default_str();
   cmd->add_option("--budget-s", o->budget_s, "No new step after this long")->capture_default_str();
   cmd->add_option("--service", o->service, "lanegeo-service executable (default: beside lanegeo)");
   cmd->add_option("--work-dir", o->work_dir, "Configs and maps (default: a new directory in /tmp)");

@@ -20,11 +20,12 @@ constexpr unsigned kSimThreads = 2;
 /// Counts vehicles ready (matched or failed); the last one fixes the common start.
 class StartGate {
  public:
-  explicit StartGate(std::size_t n) : left_(n) {}
+  StartGate(std::size_t n, std::function<void()> on_start) : left_(n), on_start_(std::move(on_start)) {}
   std::chrono::steady_clock::time_point arriveAndWait() {
     std::unique_lock<std::mutex> lock(mutex_);
     if (--left_ == 0) {
       start_ = std::chrono::steady_clock::now();
+      if (on_start_) on_start_();
       cv_.notify_all();
     }
     cv_.wait(lock, [this] { return left_ == 0; });
@@ -35,6 +36,7 @@ class StartGate {
   std::mutex mutex_;
   std::condition_variable cv_;
   std::size_t left_;
+  std::function<void()> on_start_;
   std::chrono::steady_clock::time_point start_;
 };
 
@@ -107,7 +109,7 @@ std::vector<VehicleRun> runFleetVehicles(const DdsClientOptions& dds, const Flee
     inputs.push_back(replayInputOf(fleet.drives[k], fleet.name + ":" + runs[k].ns));
   }
   const bool paced = !s.replay.closed_loop && s.replay.frames_per_s > 0.0;
-  StartGate gate(n);
+  StartGate gate(n, s.on_start);
   std::vector<std::thread> threads;
   for (std::size_t k = 0; k < n; ++k) {
     threads.emplace_back([&, k] {

@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -47,6 +48,9 @@ struct FleetRunSettings {
   std::chrono::milliseconds discovery_timeout{30000};  // per vehicle, for the service to match
   /// Open loop: vehicle k starts k/N of a frame period after the first (not all at once).
   bool stagger = true;
+  /// Called once, on a vehicle's thread, when every vehicle has matched (or failed to) and
+  /// the first frames are about to go out (the benchmark's kill schedule starts there).
+  std::function<void()> on_start;
 };
 
 struct VehicleRun {

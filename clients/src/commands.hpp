@@ -28,6 +28,9 @@ void addEchoCommand(CLI::App& app);
 void addStatusCommand(CLI::App& app);
 void addBenchDdsCommand(CLI::App& app);
 void addBenchSoakCommand(CLI::App& app);  // cmd_bench_soak.cpp
+// Many vehicles (cmd_fleet_sim.cpp, cmd_bench_fleet.cpp).
+void addFleetSimCommand(CLI::App& app);
+void addBenchFleetCommand(CLI::App& app);
 #endif
 
 /// The `bench` sub-command of `app`, created on first use (several benchmarks share it).

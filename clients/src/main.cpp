@@ -20,6 +20,8 @@ int main(int argc, char** argv) {
   lanegeo::cli::addStatusCommand(app);
   lanegeo::cli::addBenchDdsCommand(app);
   lanegeo::cli::addBenchSoakCommand(app);
+  lanegeo::cli::addFleetSimCommand(app);
+  lanegeo::cli::addBenchFleetCommand(app);
 #endif
   try {
     app.parse(argc, argv);

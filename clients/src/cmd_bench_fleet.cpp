@@ -214,9 +214,7 @@ int runBenchFleet(BenchFleetOptions o) {
 }  // namespace
 
 void addBenchFleetCommand(CLI::App& app) {
-  const auto existing = app.get_subcommands([](CLI::App* a) { return a->get_name() == "bench"; });
-  CLI::App* bench = existing.empty() ? app.add_subcommand("bench", "Benchmarks") : existing.front();
-  bench->require_subcommand(1);
+  CLI::App* bench = benchGroup(app);
   auto o = std::make_shared<BenchFleetOptions>();
   o->dds.domain_id = 150 + static_cast<std::uint32_t>(getpid() % 80);  // not another run's
   auto* cmd = bench->add_subcommand(

@@ -96,10 +96,10 @@ bool Localizer::validate(const Frame& f, Estimate& e) const {
     e.reason = "frame skipped: prior pose is not finite or beyond input.max_abs_coordinate_m";
     return false;
   }
-  if (has_last_ && (f.prior.translation() - last_prior_.translation()).norm() > config_.input.max_prior_jump_m) {
+  if (has_last_ && priorStepM(f) > config_.input.max_prior_jump_m) {
     e.status = FrameStatus::InvalidPrior;
     e.reason = "frame skipped: prior jumped " +
-               std::to_string((f.prior.translation() - last_prior_.translation()).norm()) +
+               std::to_string(priorStepM(f)) +
                " m since the previous frame (input.max_prior_jump_m)";
     return false;
   }
@@ -166,7 +166,7 @@ SearchArea Localizer::searchArea(double s) const {
 bool Localizer::priorJumpStayed(const Frame& f) {
   const double lim = config_.input.max_abs_coordinate_m;
   const bool jumped = has_last_ && f.prior.isFinite() && std::abs(f.prior.x) <= lim && std::abs(f.prior.y) <= lim &&
-                      (f.prior.translation() - last_prior_.translation()).norm() > config_.input.max_prior_jump_m;
+                      priorStepM(f) > config_.input.max_prior_jump_m;
   if (!jumped) {
     jump_frames_ = 0;
     return false;
@@ -183,7 +183,7 @@ void Localizer::processFrame(const Frame& f, Estimate& e) {
   std::string restart_note;
   if (!validate(f, e)) {
     if (!priorJumpStayed(f)) return;  // skipped: nothing of the track changes
-    restart_note = "prior jumped " + std::to_string((f.prior.translation() - last_prior_.translation()).norm()) +
+    restart_note = "prior jumped " + std::to_string(priorStepM(f)) +
                    " m and stayed for " + std::to_string(jump_frames_) + " frames: track restarted from the prior";
     reset();
     e = Estimate{};

@@ -125,6 +125,10 @@ class Localizer {
   };
   void processFrame(const Frame& frame, Estimate& e);
   bool validate(const Frame& frame, Estimate& e) const;
+  /// How far the frame's prior is from the last frame used's (m).
+  double priorStepM(const Frame& frame) const {
+    return (frame.prior.translation() - last_prior_.translation()).norm();
+  }
   /// After validate() refused `frame` for a prior jump: whether the jump has now stayed for
   /// input.prior_jump_restart_frames frames (then the caller restarts the track).
   bool priorJumpStayed(const Frame& frame);

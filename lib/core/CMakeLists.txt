@@ -3,6 +3,7 @@ add_library(lanegeo_core
   src/covariance.cpp
   src/da_lmr.cpp
   src/dc_sac.cpp
+  src/dc_sac_association.cpp
   src/estimate.cpp
   src/lane_map.cpp
   src/repeated_observations.cpp

@@ -72,9 +72,13 @@ void BM_ProcessTownRural(benchmark::State& state, const std::string& preset) {
 
 /// DC-SAC alone at full Φ = (5 m, 5 m, 0.2 rad) on the 50 most informative frames (most
 /// negative pseudo-entropy: junctions), predicted pose = the odometry prior.
+/// DC-SAC alone at full Φ on the 50 most informative frames of townRural(); range(0) = 1:
+/// with the adaptive stop (the default), 0: without (dcsac.stop_confidence 0, always
+/// max_hypotheses). Accuracy: the planar error of x̄ ⊕ ΔT* against the ground truth.
 void BM_DcSacFullPhi(benchmark::State& state) {
   const Drive& d = townRural();
-  const core::LocalizerConfig cfg = core::presetConfig("dcsac");
+  core::LocalizerConfig cfg = core::presetConfig("dcsac");
+  if (state.range(0) == 0) cfg.dcsac.stop_confidence = 0.0;
   std::vector<std::pair<double, std::size_t>> by_entropy;
   std::vector<std::vector<core::DalmrPoint>> points(d.frames.size());
   for (std::size_t i = 0; i < d.frames.size(); ++i) {
@@ -91,7 +95,7 @@ void BM_DcSacFullPhi(benchmark::State& state) {
   }
   std::sort(by_entropy.begin(), by_entropy.end());
   by_entropy.resize(50);
-  std::vector<double> cpu;
+  std::vector<double> cpu, error_m;
   std::size_t hypotheses = 0, runs = 0;
   core::LocalMap local;
   core::Xoshiro256ss rng(1);
@@ -105,11 +109,14 @@ void BM_DcSacFullPhi(benchmark::State& state) {
       cpu.push_back(threadCpuMs() - c0);
       hypotheses += r.hypotheses_tried;
       ++runs;
-      benchmark::DoNotOptimize(r.correction.x);
+      error_m.push_back((predicted.compose(r.correction).translation() - d.groundtruth[i].translation()).norm());
     }
   }
   state.counters["cpu_median_ms"] = percentile(cpu, 0.5);
   state.counters["cpu_p99_ms"] = percentile(cpu, 0.99);
+  state.counters["error_median_m"] = percentile(error_m, 0.5);
+  state.counters["error_p90_m"] = percentile(error_m, 0.9);
+  state.counters["error_max_m"] = percentile(error_m, 1.0);
   state.counters["hypotheses_mean"] = static_cast<double>(hypotheses) / static_cast<double>(runs);
 }
 
@@ -151,7 +158,7 @@ BENCHMARK_CAPTURE(BM_ProcessTownRural, self_tuning, std::string("self_tuning"))-
 BENCHMARK_CAPTURE(BM_ProcessTownRural, self_tuning_cov, std::string("self_tuning_cov"))->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ProcessTownRural, dcs, std::string("dcs"))->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ProcessTownRural, gnc, std::string("gnc"))->Iterations(1)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_DcSacFullPhi)->Iterations(2)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DcSacFullPhi)->Arg(1)->Arg(0)->Iterations(2)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_MapSize)->Arg(10)->Arg(1000)->Iterations(1)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

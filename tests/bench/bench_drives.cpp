@@ -4,8 +4,10 @@
 // map style. Per step (Estimate::timings, wall time of the step) and per frame (per-thread CPU
 // time): median / p99 / max, frames per second per core, and the heap allocations per
 // frame in steady state (TRACKING, no re-acquisition scan, after the first 100 frames;
-// counting operator new, alloc_counter.cpp). A variant other than "current" runs the
-// previous algorithm kept behind a config flag, in the same run, for the ratio.
+// counting operator new, alloc_counter.cpp). The variants other than "current" run the
+// previous algorithms kept behind config flags, in the same run, for the ratio: "no_stop"
+// without DC-SAC's adaptive stop (dcsac.stop_confidence 0), "previous" also with one
+// residual block per landmark (graph.compress_line_landmarks false).
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
@@ -34,6 +36,9 @@ const bench::Drive& benchDrive(const std::string& name) {
 /// The config of a variant: "current" is the default full method.
 core::LocalizerConfig variantConfig(const std::string& variant) {
   core::LocalizerConfig c = core::presetConfig("self_tuning_cov");
+  if (variant == "no_stop" || variant == "previous") {
+    c.dcsac.stop_confidence = 0.0;  // DC-SAC always scores max_hypotheses
+  }
   if (variant == "previous") {
     c.graph.compress_line_landmarks = false;  // one residual block per landmark
   }
@@ -59,6 +64,8 @@ void BM_Drive(benchmark::State& state, const std::string& drive, const std::stri
       {"window solve", [](const core::Estimate& e) { return e.timings.solve_ms; }, {}},
       {"covariance", [](const core::Estimate& e) { return e.timings.window_covariance_ms; }, {}},
       {"total (wall)", [](const core::Estimate& e) { return e.timings.total_ms; }, {}},
+      {"hypotheses (n)", [](const core::Estimate& e) { return static_cast<double>(e.counts.hypotheses); }, {}},
+      {"solver iters (n)", [](const core::Estimate& e) { return static_cast<double>(e.solver_iterations); }, {}},
   };
   std::vector<double> cpu, sparse_cpu, steady_allocs;
   std::vector<core::Pose2> est;
@@ -120,6 +127,8 @@ void BM_Drive(benchmark::State& state, const std::string& drive, const std::stri
 
 #define LANEGEO_DRIVE_BENCH(tag, drive)                                                            \
   BENCHMARK_CAPTURE(BM_Drive, tag##_current, std::string(drive), std::string("current"))          \
+      ->Iterations(1)->Unit(benchmark::kMillisecond);                                              \
+  BENCHMARK_CAPTURE(BM_Drive, tag##_no_stop, std::string(drive), std::string("no_stop"))          \
       ->Iterations(1)->Unit(benchmark::kMillisecond);                                              \
   BENCHMARK_CAPTURE(BM_Drive, tag##_previous, std::string(drive), std::string("previous"))        \
       ->Iterations(1)->Unit(benchmark::kMillisecond)

@@ -1,5 +1,7 @@
 #include "lanegeo/core/dc_sac.hpp"
 
+#include "frame2.hpp"
+
 #include <Eigen/Dense>
 #include <algorithm>
 #include <chrono>
@@ -10,46 +12,42 @@ namespace lanegeo::core {
 
 namespace {
 
+using detail::Frame2;
 using Clock = std::chrono::steady_clock;
-
-Eigen::Vector2d perpendicular(const Eigen::Vector2d& t) { return {-t.y(), t.x()}; }
 
 bool insideArea(const Pose2& d, const SearchArea& a) {
   return std::abs(d.x) <= a.x_m && std::abs(d.y) <= a.y_m && std::abs(d.yaw) <= a.yaw_rad;
 }
 
 /// Truncated score (sum, m²) of `pose` over `subset`; stops once the sum exceeds `bound`.
+/// `inliers`: subset points within τ (complete only when the sum stayed within the bound).
 double truncatedSum(const std::vector<DalmrPoint>& det, const std::vector<std::uint32_t>& subset,
-                    const LocalMap& local, const Pose2& pose, double tau, double bound, double min_abs_cos) {
+                    const LocalMap& local, const Pose2& pose, double tau, double bound, double min_abs_cos,
+                    std::size_t* inliers) {
   const Eigen::Matrix2d r = pose.rotation();
   const Eigen::Vector2d t = pose.translation();
   const double tau2 = tau * tau;
   double sum = 0.0;
+  std::size_t within = 0;
   for (const std::uint32_t k : subset) {
     double d2 = tau2;
     const Eigen::Vector2d p = r * det[k].position + t;
     const Eigen::Vector2d tangent = r * det[k].tangent;
     if (local.nearest(p, det[k].weighted_delta_angle_m, det[k].type, tau, &d2, &tangent, min_abs_cos) < 0) d2 = tau2;
+    if (d2 < tau2) ++within;
     sum += std::min(d2, tau2);
     if (sum > bound) break;
   }
+  *inliers = within;
   return sum;
 }
 
 /// Map candidates of detection point d: inside the disc Φ allows, compatible tangent and Δα.
-/// x̄ with its rotation evaluated once (the same doubles Pose2::transform computes).
-struct Frame2 {
-  Eigen::Matrix2d r;
-  Eigen::Vector2d t;
-  explicit Frame2(const Pose2& p) : r(p.rotation()), t(p.translation()) {}
-  Eigen::Vector2d transform(const Eigen::Vector2d& v) const { return r * v + t; }
-};
-
-/// Map candidates of detection point d: inside the disc Φ allows, compatible tangent and Δα.
-/// `min_dot`: cos(min(1.5, θ_max + tangent tolerance)).
-void candidates(const DalmrPoint& d, const LocalMap& local, const Frame2& predicted, double min_dot,
-                const SearchArea& area, const DcSacConfig& cfg, Xoshiro256ss& rng,
-                std::vector<std::uint32_t>& out) {
+/// `min_dot`: cos(min(1.5, θ_max + tangent tolerance)). Returns how many there were before
+/// the random subset of max_candidates_per_point.
+std::size_t candidates(const DalmrPoint& d, const LocalMap& local, const Frame2& predicted, double min_dot,
+                       const SearchArea& area, const DcSacConfig& cfg, Xoshiro256ss& rng,
+                       std::vector<std::uint32_t>& out) {
   out.clear();
   // |R_Δ d + t_Δ - d| ≤ |t_Δ| + |d| θ_max bounds where x̄⊕ΔT can put d (θ ≤ 2 sin(θ/2)).
   const double radius = std::hypot(area.x_m, area.y_m) + d.position.norm() * area.yaw_rad +
@@ -71,6 +69,7 @@ void candidates(const DalmrPoint& d, const LocalMap& local, const Frame2& predic
       std::swap(out[i], out[i + uniformIndex(rng, out.size() - i)]);
     out.resize(cfg.max_candidates_per_point);
   }
+  return kept;
 }
 
 /// Damped Gauss-Newton on point-to-line errors of the inliers of `delta` (vehicle frame of x̄).
@@ -117,6 +116,16 @@ double twoPointYaw(const Eigen::Vector2d& d_a, const Eigen::Vector2d& d_b, const
   return normalizeAngle(std::atan2(u.x() * v.y() - u.y() * v.x(), u.dot(v)));
 }
 
+/// False when the yaw of twoPointYaw is certainly beyond `tan_bound` = tan(θ_max) (θ_max <
+/// π/2), without its atan2: cross > dot · tan(θ_max) (a margin of 1e-9 relative keeps
+/// every pair the atan2 test would keep, so the decisions are the same).
+bool yawMayBeWithin(const Eigen::Vector2d& d_a, const Eigen::Vector2d& d_b, const Eigen::Vector2d& l_a,
+                    const Eigen::Vector2d& l_b, double tan_bound) {
+  const Eigen::Vector2d u = d_b - d_a, v = l_b - l_a;
+  const double dot = u.dot(v), cross = u.x() * v.y() - u.y() * v.x();
+  return !(dot < 0.0 || std::abs(cross) > dot * tan_bound * (1.0 + 1e-9));
+}
+
 /// The translation of twoPointTransform for that yaw: midpoint onto midpoint.
 Pose2 twoPointWithYaw(double yaw, const Eigen::Vector2d& d_a, const Eigen::Vector2d& d_b,
                       const Eigen::Vector2d& l_a, const Eigen::Vector2d& l_b) {
@@ -132,53 +141,6 @@ Pose2 twoPointWithYaw(double yaw, const Eigen::Vector2d& d_a, const Eigen::Vecto
 Pose2 twoPointTransform(const Eigen::Vector2d& d_a, const Eigen::Vector2d& d_b,
                         const Eigen::Vector2d& l_a, const Eigen::Vector2d& l_b) {
   return twoPointWithYaw(twoPointYaw(d_a, d_b, l_a, l_b), d_a, d_b, l_a, l_b);
-}
-
-std::vector<Association> associateNearest(const std::vector<DalmrPoint>& det,
-                                          const LocalMap& local, const Pose2& pose,
-                                          double threshold_m, double* truncated_score, double min_abs_cos) {
-  std::vector<Association> out;
-  associateNearest(det, local, pose, threshold_m, truncated_score, min_abs_cos, out);
-  return out;
-}
-
-void associateNearest(const std::vector<DalmrPoint>& det, const LocalMap& local, const Pose2& pose,
-                      double threshold_m, double* truncated_score, double min_abs_cos,
-                      std::vector<Association>& out) {
-  out.clear();
-  out.reserve(det.size());
-  const double tau2 = threshold_m * threshold_m;
-  double sum = 0.0;
-  const Frame2 f(pose);
-  for (std::size_t k = 0; k < det.size(); ++k) {
-    const Eigen::Vector2d p = f.transform(det[k].position);
-    double d2 = tau2;
-    const Eigen::Vector2d tangent = f.r * det[k].tangent;
-    const int j = local.nearest(p, det[k].weighted_delta_angle_m, det[k].type, threshold_m, &d2, &tangent,
-                                min_abs_cos);
-    if (j < 0 || d2 > tau2) {
-      sum += tau2;
-      continue;
-    }
-    sum += d2;
-    const DalmrPoint& l = local.point(static_cast<std::size_t>(j));
-    Association a;
-    a.detection = static_cast<std::uint32_t>(k);
-    a.map_point = local.mapIndex(static_cast<std::size_t>(j));
-    // Foot point on the marking's tangent line: removes the along-line quantisation of
-    // the resampling step (the map marking is continuous between its DA-LMR points).
-    a.landmark = l.position + l.tangent * l.tangent.dot(p - l.position);
-    a.normal = perpendicular(l.tangent);
-    a.distance_m = std::sqrt(d2);
-    out.push_back(a);
-  }
-  if (truncated_score != nullptr)
-    *truncated_score = det.empty() ? 1.0 : sum / (tau2 * static_cast<double>(det.size()));
-}
-
-double associationMinAbsCos(const DcSacConfig& config) {
-  constexpr double kHalfPi = 1.57079632679489661923;
-  return config.association_max_angle_rad >= kHalfPi ? 0.0 : std::cos(config.association_max_angle_rad);
 }
 
 DcSacResult runDcSac(const std::vector<DalmrPoint>& det, const LocalMap& local,
@@ -206,17 +168,32 @@ DcSacResult runDcSac(const std::vector<DalmrPoint>& det, const LocalMap& local,
     for (std::size_t i = 0; i < n_score; ++i)
       std::swap(subset[i], subset[i + uniformIndex(rng, det.size() - i)]);
     subset.resize(n_score);
+    std::size_t best_inliers = 0;
     double best_sum = truncatedSum(det, subset, local, predicted, tau,
-                                   std::numeric_limits<double>::infinity(), min_cos);
+                                   std::numeric_limits<double>::infinity(), min_cos, &best_inliers);
     Pose2 best;  // identity
+    // Adaptive stop: Σ u_s of the scored hypotheses against -ln(1 - confidence).
+    const bool adaptive = cfg.stop_confidence > 0.0 && cfg.stop_confidence < 1.0;
+    const double stop_evidence = adaptive ? -std::log1p(-cfg.stop_confidence) : 0.0;
+    const double inv_subset = 1.0 / static_cast<double>(n_score);
+    double evidence = 0.0;  // Σ u_s over the map pairs drawn
+    std::size_t drawn = 0;
+    const auto confident = [&] {
+      if (!adaptive || drawn < cfg.stop_min_pairs) return false;
+      const double w = static_cast<double>(best_inliers) * inv_subset;
+      result.stopped_confident = w * w * evidence >= stop_evidence;
+      return result.stopped_confident;
+    };
     std::vector<std::uint32_t>&cand_a = ws.cand_a, &cand_b = ws.cand_b, &compatible = ws.compatible;
     const Frame2 frame(predicted);
     const Frame2 inv(predicted.inverse());
     const double min_dot = std::cos(std::min(1.5, area.yaw_rad + cfg.tangent_tolerance_rad));
+    const bool yaw_pretest = area.yaw_rad < 1.5;
+    const double tan_yaw = std::tan(std::min(area.yaw_rad, 1.5));
     const double cos_parallel = std::cos(0.5);  // ≈ 29°: pairs below are "parallel"
     const std::size_t max_samples = 4 * cfg.max_hypotheses + 16;  // bounds empty samples too
     for (std::size_t sample = 0; sample < max_samples; ++sample) {
-      if (result.hypotheses_tried >= cfg.max_hypotheses) break;
+      if (result.hypotheses_tried >= cfg.max_hypotheses || confident()) break;
       if (cfg.time_budget_ms > 0.0 && (sample & 7U) == 7U &&
           std::chrono::duration<double, std::milli>(Clock::now() - start).count() >
               cfg.time_budget_ms) {
@@ -232,7 +209,7 @@ DcSacResult runDcSac(const std::vector<DalmrPoint>& det, const LocalMap& local,
         if (std::abs(det[c].tangent.dot(det[a].tangent)) < cos_parallel) break;
       }
       if (b == det.size()) continue;
-      candidates(det[a], local, frame, min_dot, area, cfg, rng, cand_a);
+      const std::size_t n_a = candidates(det[a], local, frame, min_dot, area, cfg, rng, cand_a);
       if (cand_a.empty()) continue;
       candidates(det[b], local, frame, min_dot, area, cfg, rng, cand_b);
       if (cand_b.empty()) continue;
@@ -240,7 +217,7 @@ DcSacResult runDcSac(const std::vector<DalmrPoint>& det, const LocalMap& local,
           det[a].position, det[a].weighted_delta_angle_m, det[b].position,
           det[b].weighted_delta_angle_m));
       for (std::size_t m = 0; m < cfg.map_pairs_per_sample; ++m) {
-        if (result.hypotheses_tried >= cfg.max_hypotheses) break;
+        if (result.hypotheses_tried >= cfg.max_hypotheses || confident()) break;
         const DalmrPoint& la = local.point(cand_a[uniformIndex(rng, cand_a.size())]);
         compatible.clear();
         // | ‖l_a - l_b‖ - d_ab | ≤ tol, compared in squares (no sqrt per candidate).
@@ -254,21 +231,30 @@ DcSacResult runDcSac(const std::vector<DalmrPoint>& det, const LocalMap& local,
         }
         if (compatible.empty()) continue;
         const DalmrPoint& lb = local.point(compatible[uniformIndex(rng, compatible.size())]);
+        // u_s: the chance that l_a and l_b are the right ones (|C_b| for this l_a). A pair
+        // drawn counts whether or not it is scored: one outside Φ was not the right one.
+        evidence += 1.0 / (static_cast<double>(n_a) * static_cast<double>(compatible.size()));
+        ++drawn;
         const Eigen::Vector2d la_x = inv.transform(la.position), lb_x = inv.transform(lb.position);
         // The yaw first: a pair it rules out costs no rotation (same test as insideArea's).
+        if (yaw_pretest && !yawMayBeWithin(det[a].position, det[b].position, la_x, lb_x, tan_yaw)) continue;
         const double yaw = twoPointYaw(det[a].position, det[b].position, la_x, lb_x);
         if (!(std::abs(yaw) <= area.yaw_rad)) continue;
         const Pose2 delta = twoPointWithYaw(yaw, det[a].position, det[b].position, la_x, lb_x);
         if (!insideArea(delta, area)) continue;
         ++result.hypotheses_tried;
-        const double sum = truncatedSum(det, subset, local, predicted.compose(delta), tau, best_sum, min_cos);
+        std::size_t inliers = 0;
+        const double sum =
+            truncatedSum(det, subset, local, predicted.compose(delta), tau, best_sum, min_cos, &inliers);
         if (sum < best_sum) {
           best_sum = sum;
           best = delta;
+          best_inliers = inliers;
         }
       }
     }
     result.correction = best;
+    result.pairs_drawn = drawn;
   }
   const auto refit_start = Clock::now();
   result.search_ms = std::chrono::duration<double, std::milli>(refit_start - search_start).count();

@@ -72,6 +72,9 @@ void validateDcSac(const DcSacConfig& d) {
   require(d.map_pairs_per_sample >= 1, "dcsac.map_pairs_per_sample", "must be >= 1");
   require(d.max_candidates_per_point >= 1, "dcsac.max_candidates_per_point", "must be >= 1");
   require(d.score_points >= 1, "dcsac.score_points", "must be >= 1");
+  require(std::isfinite(d.stop_confidence) && d.stop_confidence >= 0.0 && d.stop_confidence < 1.0,
+          "dcsac.stop_confidence", "must be in [0, 1) (0: no adaptive stop)");
+  require(d.stop_min_pairs >= 1, "dcsac.stop_min_pairs", "must be >= 1");
   require(d.refit_iterations <= 100, "dcsac.refit_iterations", "must be <= 100");
   require(finiteNonNeg(d.time_budget_ms), "dcsac.time_budget_ms", "must be >= 0 (0: no limit)");
 }

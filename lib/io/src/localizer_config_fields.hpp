@@ -31,6 +31,8 @@ void visitLocalizerFields(core::LocalizerConfig& c, Visitor&& v) {
   v("dcsac.map_pairs_per_sample", c.dcsac.map_pairs_per_sample);
   v("dcsac.max_candidates_per_point", c.dcsac.max_candidates_per_point);
   v("dcsac.score_points", c.dcsac.score_points);
+  v("dcsac.stop_confidence", c.dcsac.stop_confidence);
+  v("dcsac.stop_min_pairs", c.dcsac.stop_min_pairs);
   v("dcsac.refit_iterations", c.dcsac.refit_iterations);
   v("dcsac.time_budget_ms", c.dcsac.time_budget_ms);
 

@@ -1,5 +1,5 @@
 # Unit tests of lanegeo_core: one file per component, deterministic seeds.
-set(core_tests random se2 polyline pseudo_entropy lane_map marking_ends dc_sac covariance residuals line_set_residual window_graph
+set(core_tests random se2 polyline pseudo_entropy lane_map marking_ends dc_sac dc_sac_stop covariance residuals line_set_residual window_graph
     localizer_config localizer localizer_tracking tracking_state reacquisition repeated_observations
     warm_start reinitialise)
 foreach(t ${core_tests})

@@ -14,6 +14,15 @@
 // outlier costs at most τ², so it cannot dominate. Scoring stops early once the partial
 // sum exceeds the best full sum (exact: it cannot win any more). The identity ΔT is always
 // scored first, so DC-SAC never returns something worse than NN by its own score.
+// Adaptive stop (ours, the classic RANSAC confidence rule adapted to DC-SAC's sampling):
+// hypothesis s is right when both detection points are inliers (w², w = the best
+// hypothesis's inlier share of the scoring subset) and both map points are the right
+// candidates (1/(|C_a|·|C_b|), C_b the distance-compatible ones); the chance that none of
+// the pairs drawn was right is Π(1 - w² u_s) ≤ exp(-w² Σ u_s), u_s = 1/(|C_a||C_b|), so
+// sampling stops once w² Σ u_s ≥ -ln(1 - stop_confidence). A pair drawn whose hypothesis
+// lies outside Φ_i counts too: it was not the right one (the right ΔT is inside Φ_i). A small Φ (tracking on a
+// straight road: a few candidates per point) stops after tens of hypotheses; a wide Φ
+// (hundreds of candidates) still runs to max_hypotheses.
 // The winner is refined by damped Gauss-Newton on the point-to-line errors of its inliers
 // (kept only if it stays inside Φ_i and does not worsen the score).
 // Φ_i = 0 reduces exactly to NN radius association at ΔT = identity (no sampling, no refit).
@@ -45,6 +54,11 @@ struct DcSacConfig {
   std::size_t map_pairs_per_sample = 6;    // map pairs tried per sampled detection pair
   std::size_t max_candidates_per_point = 256;  // map candidates kept per detection point
   std::size_t score_points = 64;           // detection points in the scoring subset
+  // Adaptive stop (above): confidence that a right hypothesis was drawn; 0: off (always
+  // max_hypotheses, the paper's fixed count). stop_min_pairs: map pairs drawn (scored or
+  // outside Φ) before it may stop.
+  double stop_confidence = 0.999;
+  std::size_t stop_min_pairs = 16;
   std::size_t refit_iterations = 4;        // Gauss-Newton iterations of the refit
   // Stop sampling after this (ms); 0 (default): no wall-clock limit. max_hypotheses is the
   // working bound. A wall-clock limit makes the result depend on how busy the machine is:
@@ -70,6 +84,8 @@ struct DcSacResult {
   std::size_t inliers = 0;           // = associations.size()
   double score = 1.0;                // normalised truncated score of ΔT* over all points
   std::size_t hypotheses_tried = 0;  // scored hypotheses, identity included
+  std::size_t pairs_drawn = 0;       // map pairs drawn (scored or outside Φ_i)
+  bool stopped_confident = false;    // the adaptive stop ended the search
   bool refined = false;              // the least-squares refit was kept
   bool time_budget_hit = false;
   bool at_search_bound = false;      // some |ΔT*| component ≥ 95 % of its Φ_i bound

@@ -4,7 +4,8 @@
 # EllipseShareMedian on urban, rural and town-rural aerial (0.930 / 0.973 / 0.978) and on
 # the slow Karlsruhe HD drive (0.972), LostAtMost5sEverySeed everywhere but the slow
 # Karlsruhe aerial drive (seed 2: 5.3 s), the Karlsruhe drives' jitter, coverage and HD
-# longitudinal checks. Nothing moved out. They run in `make test`
+# longitudinal checks. Nothing moved out. 2026-12-17, DC-SAC's adaptive stop: moved in
+# EllipseShareEverySeed/town_rural_aerial (0.953-0.983); nothing moved out. They run in `make test`
 # (multi_seed_regression); every other check is a target (multi_seed_regression_targets,
 # label `targets`, `make test-targets`). A check moves here when the method meets it; its
 # bound never changes. A check of the other map style is skipped wherever it is listed.
@@ -21,6 +22,7 @@ set(multi_seed_met_list
   "*AerialRpeMedian/town_rural_aerial"
   "*AerialRpeMedian/urban_aerial"
   "*CoverageEverySeed/*"
+  "*EllipseShareEverySeed/town_rural_aerial"
   "*EllipseShareMedian/karlsruhe_slow_hd"
   "*EllipseShareMedian/rural_aerial"
   "*EllipseShareMedian/town_rural_aerial"

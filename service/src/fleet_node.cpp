@@ -69,11 +69,13 @@ class VehicleNode : public SessionOutput {
     odometry_listener_ = makeListener<nav_msgs::msg::Odometry>(
         [f = cb.on_odometry](const nav_msgs::msg::Odometry& m, const fdds::SampleInfo&) {
           f(dds::fromOdometryMsg(m));
-        });
+        },
+        cb.on_odometry_lost);
     markings_listener_ = makeListener<lanegeo_msgs::msg::LaneMarkingArray>(
         [f = cb.on_detections](const lanegeo_msgs::msg::LaneMarkingArray& m, const fdds::SampleInfo&) {
           f(dds::fromMsg(m));
-        });
+        },
+        cb.on_detections_lost);
     initial_pose_listener_ = makeListener<geometry_msgs::msg::PoseWithCovarianceStamped>(
         [f = cb.on_initial_pose](const geometry_msgs::msg::PoseWithCovarianceStamped& m, const fdds::SampleInfo&) {
           if (f) f(fromInitialPoseMsg(m));

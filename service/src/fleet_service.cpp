@@ -95,7 +95,13 @@ const ServiceStats* FleetService::vehicleStats(const std::string& ns) const {
 
 void FleetService::onVehicleSeen(const std::string& ns) {
   std::lock_guard<std::mutex> lock(seen_mutex_);
-  if (seen_.size() < config_.fleet.max_vehicles * 2) seen_.insert(ns);  // bounded
+  // Bounded: a flood of namespaces announced between two housekeeping passes (100 ms)
+  // beyond twice max_vehicles is refused here, counted like any other refusal.
+  if (seen_.size() < config_.fleet.max_vehicles * 2 || seen_.count(ns) > 0) {
+    seen_.insert(ns);
+  } else {
+    counters_.vehicles_refused++;
+  }
 }
 
 void FleetService::process(const std::string& ns, QueuedFrame&& frame) {
@@ -148,6 +154,8 @@ void FleetService::admit(const std::string& ns) {
   VehicleCallbacks cb;
   cb.on_odometry = [raw](const core::StampedPose& p) { raw->session->onOdometry(p); };
   cb.on_initial_pose = [raw](const InitialPoseRequest& r) { raw->session->onInitialPose(r); };
+  cb.on_odometry_lost = [raw](std::uint64_t n) { raw->session->stats().odometry_lost_in_transit += n; };
+  cb.on_detections_lost = [raw](std::uint64_t n) { raw->session->stats().frames_lost_in_transit += n; };
   cb.on_detections = [this, raw, ns](core::DetectionFrame&& f) {
     if (scheduler_.push(ns, raw->session->receive(std::move(f)))) {
       raw->session->stats().drop(DropReason::QueueOverflow);

@@ -67,6 +67,11 @@ std::optional<double> OdometryBuffer::newestStamp() const {
   return poses_.back().stamp;
 }
 
+bool OdometryBuffer::worthWaiting(double stamp) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return !poses_.empty() && stamp - poses_.back().stamp <= config_.max_gap_s;
+}
+
 std::size_t OdometryBuffer::size() const {
   std::lock_guard<std::mutex> lock(mutex_);
   return poses_.size();

@@ -79,6 +79,7 @@ DiagnosticsReport diagnosticsReport(const DiagnosticsInput& in) {
   add("odometry_rejected_nonfinite", std::to_string(s.odometry_rejected_nonfinite.load()));
   add("odometry_rejected_out_of_order", std::to_string(s.odometry_rejected_out_of_order.load()));
   add("odometry_clock_jumps", std::to_string(s.odometry_clock_jumps.load()));
+  add("detection_points_rejected_nonfinite", std::to_string(s.detection_points_rejected_nonfinite.load()));
   add("initial_poses_received", std::to_string(s.initial_poses_received.load()));
   add("initial_poses_applied", std::to_string(s.initial_poses_applied.load()));
   add("initial_poses_rejected", std::to_string(s.initial_poses_rejected.load()));

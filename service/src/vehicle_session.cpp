@@ -64,6 +64,11 @@ void VehicleSession::onOdometry(const core::StampedPose& pose) {
 
 QueuedFrame VehicleSession::receive(core::DetectionFrame&& frame) {
   stats_.frames_received++;
+  std::uint64_t nonfinite = 0;
+  for (const auto& marking : frame.markings) {
+    for (const auto& p : marking.points) nonfinite += p.allFinite() ? 0 : 1;
+  }
+  if (nonfinite > 0) stats_.detection_points_rejected_nonfinite += nonfinite;
   last_detection_wall_s_ = wallSeconds();
   return {std::move(frame), Clock::now()};
 }
@@ -160,7 +165,8 @@ std::string VehicleSession::lastReason() const {
 Prior VehicleSession::waitForPrior(double stamp, const std::atomic<bool>& running) {
   const auto deadline = Clock::now() + std::chrono::duration<double, std::milli>(config_.odometry.wait_ms);
   Prior prior = odometry_.priorAt(stamp);
-  while (prior.status == PriorStatus::NotCovered && Clock::now() < deadline && running) {
+  while (prior.status == PriorStatus::NotCovered && Clock::now() < deadline && running &&
+         odometry_.worthWaiting(stamp)) {
     std::this_thread::sleep_for(std::chrono::milliseconds(1));
     prior = odometry_.priorAt(stamp);
   }

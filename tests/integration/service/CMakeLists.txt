@@ -42,8 +42,19 @@ lanegeo_add_gtest(NAME test_fleet_shards_failover SOURCES test_fleet_shards.cpp
 # shipped discovery profiles; two shards, eight real-time vehicles, a third shard joins (~25 s).
 lanegeo_add_gtest(NAME test_fleet_join SOURCES test_fleet_join.cpp
                   LIBS lanegeo_service_test_support lanegeo_service LABELS integration TIMEOUT 180)
+# Issue 11, bad input per vehicle: a flooder (1000 frames/s), NaN poses and points, clocks
+# 1 h off, thousands of namespaces announced, beside four good vehicles (~40 s).
+set(LANEGEO_FLEET_TEST_GHOSTS 2000 CACHE STRING "Namespaces announced by the fleet bad-input test")
+lanegeo_add_gtest(NAME test_fleet_bad_input
+                  SOURCES test_fleet_bad_input.cpp fleet_bad_vehicles.cpp
+                          ${PROJECT_SOURCE_DIR}/clients/src/dds_client.cpp
+                          ${PROJECT_SOURCE_DIR}/clients/src/dds_service_link.cpp
+                  LIBS lanegeo_service_test_support LABELS integration TIMEOUT 240)
+target_include_directories(test_fleet_bad_input PRIVATE ${PROJECT_SOURCE_DIR}/clients/src)
+target_link_libraries(test_fleet_bad_input PRIVATE CLI11::CLI11)
+target_compile_definitions(test_fleet_bad_input PRIVATE LANEGEO_FLEET_TEST_GHOSTS=${LANEGEO_FLEET_TEST_GHOSTS})
 foreach(t test_service_replay test_service_load_map test_service_bad_samples test_service_timing_faults test_fleet_replay
-          test_fleet_shards_failover test_fleet_join)
+          test_fleet_shards_failover test_fleet_join test_fleet_bad_input)
   add_dependencies(${t} ${service_test_deps})
 endforeach()
 # Issue 15: /tf, initialpose and topic remapping over DDS (endpoints of its own, the client's

@@ -232,17 +232,40 @@ DiagnosticsMonitor::DiagnosticsMonitor(std::uint32_t domain, const std::string& 
 
 DiagnosticsMonitor::~DiagnosticsMonitor() = default;
 
+bool DiagnosticsMonitor::takeUntil(const std::function<bool(const diagnostic_msgs::msg::DiagnosticArray&)>& done,
+                                   std::chrono::milliseconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  diagnostic_msgs::msg::DiagnosticArray msg;
+  while (std::chrono::steady_clock::now() < deadline) {
+    if (dds::takeOne(*impl_->reader, msg, std::chrono::milliseconds(200)) && done(msg)) return true;
+  }
+  return false;
+}
+
 std::map<std::string, std::string> DiagnosticsMonitor::waitFor(
     const std::function<bool(const std::map<std::string, std::string>&)>& predicate,
     std::chrono::milliseconds timeout) {
-  const auto deadline = std::chrono::steady_clock::now() + timeout;
   std::map<std::string, std::string> last;
-  diagnostic_msgs::msg::DiagnosticArray msg;
-  while (std::chrono::steady_clock::now() < deadline) {
-    if (!dds::takeOne(*impl_->reader, msg, std::chrono::milliseconds(200))) continue;
-    last = keyValues(msg);
-    if (predicate(last)) return last;
-  }
+  takeUntil(
+      [&](const diagnostic_msgs::msg::DiagnosticArray& msg) {
+        last = keyValues(msg);
+        return predicate(last);
+      },
+      timeout);
+  return last;
+}
+
+DiagnosticsByHardware DiagnosticsMonitor::waitForEach(const std::function<bool(const DiagnosticsByHardware&)>& predicate,
+                                                      std::chrono::milliseconds timeout) {
+  DiagnosticsByHardware last;
+  takeUntil(
+      [&](const diagnostic_msgs::msg::DiagnosticArray& msg) {
+        last.clear();
+        for (const auto& st : msg.status())
+          for (const auto& kv : st.values()) last[st.hardware_id()][kv.key()] = kv.value();
+        return predicate(last);
+      },
+      timeout);
   return last;
 }
 

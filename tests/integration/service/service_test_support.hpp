@@ -16,6 +16,10 @@
 
 #include "lanegeo/core/se2.hpp"
 
+namespace diagnostic_msgs::msg {
+class DiagnosticArray;
+}
+
 namespace lanegeo::test {
 
 /// build/bin (the directory of the running test executable).
@@ -127,6 +131,9 @@ std::map<std::string, std::string> waitForDiagnostics(std::uint32_t domain, Pred
 /// per call, whose discovery can take seconds on a loaded host): `waitFor` takes the samples
 /// as they come until `predicate` holds (at most `timeout`) and returns that sample, else
 /// the last one read (empty when none).
+/// The statuses of one /diagnostics sample apart, by hardware_id (a fleet's "lanegeo/car1"
+/// per vehicle, "lanegeo" for the fleet summary): each status's key-values.
+using DiagnosticsByHardware = std::map<std::string, std::map<std::string, std::string>>;
 class DiagnosticsMonitor {
  public:
   /// `profile` "" = loopbackProfile().
@@ -137,8 +144,14 @@ class DiagnosticsMonitor {
   std::map<std::string, std::string> waitFor(
       const std::function<bool(const std::map<std::string, std::string>&)>& predicate,
       std::chrono::milliseconds timeout);
+  /// waitFor with each status apart (a fleet's per-vehicle counters).
+  DiagnosticsByHardware waitForEach(const std::function<bool(const DiagnosticsByHardware&)>& predicate,
+                                    std::chrono::milliseconds timeout);
 
  private:
+  /// Takes samples until `done` holds for one (true) or `timeout` has passed (false).
+  bool takeUntil(const std::function<bool(const diagnostic_msgs::msg::DiagnosticArray&)>& done,
+                 std::chrono::milliseconds timeout);
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

@@ -67,6 +67,15 @@ class FakeFleetEdge : public service::FleetEdge {
   std::atomic<int> deleted{0};
 };
 
+/// A FleetService edge factory making a FakeFleetEdge, whose address goes to `edge`.
+inline service::FleetEdgeFactory fakeFleetEdgeInto(FakeFleetEdge*& edge) {
+  return [&edge](const service::ServiceConfig&, service::FleetCallbacks cb) {
+    auto e = std::make_unique<FakeFleetEdge>(std::move(cb));
+    edge = e.get();
+    return e;
+  };
+}
+
 /// Polls `done` every 10 ms for at most `timeout`.
 template <class Done>
 bool eventually(Done done, std::chrono::milliseconds timeout = std::chrono::seconds(20)) {

@@ -45,27 +45,33 @@ TEST(FleetDiscovery, VehicleNamespaceOfALaneMarkingsTopic) {
   EXPECT_EQ(service::vehicleNamespaceOf("rt/9car/lane_markings"), "");  // malformed
 }
 
-TEST(FleetService, ServesEachVehicleAsTheLocalizerAloneAndRetiresTheSilent) {
-  const fs::path root = fs::temp_directory_path() / ("lanegeo_fleet_" + std::to_string(getpid()));
+/// A fleet config over `drive`'s map, written to `root`/map.osm as the start-up map.
+service::ServiceConfig fleetConfigOver(const sim::SimulatedDrive& drive, const fs::path& root) {
   fs::remove_all(root);
   fs::create_directories(root);
   const io::Projection local{io::Projection::Type::Local, {49.0, 8.4}};
-  // Two vehicles over the same map: car1 from the start of the drive, car2 from frame 40
-  // on (a different stream of frames; its session starts fresh there).
-  const sim::SimulatedDrive drive = sim::simulateScenario("rural", 7);
-  const std::map<std::string, std::size_t> first_frame = {{"/car1", 0}, {"/car2", 40}};
   io::writeMap((root / "map.osm").string(), drive.map, {local, io::MapFormat::Osm});
   service::ServiceConfig config;
   config.maps.allowed_dirs = {root.string()};
   config.maps.projection = local;
   config.maps.startup = (root / "map.osm").string();
   config.diagnostics_period_s = 0.2;
-  config.workers = 2;
   // Wall-clock safety nets off: with frames of two vehicles solved at once on a loaded
   // machine they would cut a solve short, and the poses would depend on timing.
   config.localizer.dcsac.time_budget_ms = 1e6;
   config.localizer.graph.max_solver_time_s = 1e3;
   config.fleet.enabled = true;
+  return config;
+}
+
+TEST(FleetService, ServesEachVehicleAsTheLocalizerAloneAndRetiresTheSilent) {
+  const fs::path root = fs::temp_directory_path() / ("lanegeo_fleet_" + std::to_string(getpid()));
+  // Two vehicles over the same map: car1 from the start of the drive, car2 from frame 40
+  // on (a different stream of frames; its session starts fresh there).
+  const sim::SimulatedDrive drive = sim::simulateScenario("rural", 7);
+  const std::map<std::string, std::size_t> first_frame = {{"/car1", 0}, {"/car2", 40}};
+  service::ServiceConfig config = fleetConfigOver(drive, root);
+  config.workers = 2;
   config.fleet.pattern = "car[0-9]+";
   config.fleet.max_vehicles = 2;
   config.fleet.idle_timeout_s = 2.0;
@@ -74,11 +80,7 @@ TEST(FleetService, ServesEachVehicleAsTheLocalizerAloneAndRetiresTheSilent) {
   request.url = config.maps.startup;
   const auto map = service::loadMap(request, config.maps, config.localizer.map).map;
   FakeFleetEdge* edge = nullptr;
-  service::FleetService fleet(config, [&](const service::ServiceConfig&, service::FleetCallbacks cb) {
-    auto e = std::make_unique<FakeFleetEdge>(std::move(cb));
-    edge = e.get();
-    return e;
-  });
+  service::FleetService fleet(config, test::fakeFleetEdgeInto(edge));
   fleet.start();
   for (const char* ns : {"/car1", "/truck", "/car2", "/car3"}) edge->callbacks.on_vehicle_seen(ns);
   ASSERT_TRUE(eventually([&] { return fleet.vehicles().size() == 2 && fleet.counters().vehicles_refused == 2; }));
@@ -149,6 +151,46 @@ TEST(FleetService, ServesEachVehicleAsTheLocalizerAloneAndRetiresTheSilent) {
   ASSERT_TRUE(eventually([&] { return fleet.vehicles().empty(); }));
   EXPECT_EQ(edge->deleted, 2);
   EXPECT_EQ(fleet.counters().vehicles_retired, 2U);
+  fleet.stop();
+  fs::remove_all(root);
+}
+
+// A vehicle whose camera clock is 1 h ahead of its odometry: its frames are dropped at once
+// (odometry_not_covered) instead of waiting odometry.wait_ms each, so with one worker the
+// other vehicle's frames still run. Before, each such frame held the worker for the wait
+// (here 10 min: the good vehicle's frame would not have run within the 20 s below).
+TEST(FleetService, FramesFarAheadOfTheirOdometryDoNotHoldAWorker) {
+  const fs::path root = fs::temp_directory_path() / ("lanegeo_fleet_skew_" + std::to_string(getpid()));
+  const sim::SimulatedDrive drive = sim::simulateScenario("rural", 7);
+  service::ServiceConfig config = fleetConfigOver(drive, root);
+  config.workers = 1;
+  config.odometry.wait_ms = 600000.0;
+  FakeFleetEdge* edge = nullptr;
+  service::FleetService fleet(config, test::fakeFleetEdgeInto(edge));
+  fleet.start();
+  for (const char* ns : {"/skew", "/good"}) edge->callbacks.on_vehicle_seen(ns);
+  ASSERT_TRUE(eventually([&] { return fleet.vehicles().size() == 2; }));
+  for (const char* ns : {"/skew", "/good"}) {
+    for (const auto& p : drive.odometry) edge->vehicle(ns)->callbacks.on_odometry(p);
+  }
+  constexpr std::size_t kSkewed = 3;
+  for (std::size_t i = 0; i < kSkewed; ++i) {
+    auto frame = drive.detections[i];
+    frame.stamp += 3600.0;
+    edge->vehicle("/skew")->callbacks.on_detections(std::move(frame));
+  }
+  auto frame = drive.detections[0];
+  edge->vehicle("/good")->callbacks.on_detections(std::move(frame));
+  auto* good = edge->vehicle("/good");
+  ASSERT_TRUE(good->waitUntil([&] { return good->statuses.size() == 1; }));
+  auto* skew = edge->vehicle("/skew");
+  ASSERT_TRUE(skew->waitUntil([&] { return skew->statuses.size() == kSkewed; }));
+  EXPECT_EQ(fleet.vehicleStats("/skew")->dropped(service::DropReason::OdometryNotCovered), kSkewed);
+  {
+    std::lock_guard<std::mutex> lock(skew->mutex);
+    EXPECT_TRUE(skew->poses.empty());
+  }
+  EXPECT_EQ(fleet.vehicleStats("/good")->droppedTotal(), 0U);
   fleet.stop();
   fs::remove_all(root);
 }

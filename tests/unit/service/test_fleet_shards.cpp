@@ -44,11 +44,7 @@ service::ServiceConfig shardConfig(const std::string& id) {
 
 struct Shard {
   explicit Shard(const service::ServiceConfig& config)
-      : fleet(config, [this](const service::ServiceConfig&, service::FleetCallbacks cb) {
-          auto e = std::make_unique<FakeFleetEdge>(std::move(cb));
-          edge = e.get();
-          return e;
-        }) {
+      : fleet(config, test::fakeFleetEdgeInto(edge)) {
     fleet.start();
   }
   FakeFleetEdge* edge = nullptr;

@@ -63,6 +63,17 @@ TEST(OdometryBuffer, ReportsWhyThereIsNoPrior) {
   EXPECT_EQ(b.newestStamp().value(), 3.0);
 }
 
+TEST(OdometryBuffer, AFrameFarAheadOfTheOdometryIsNotWorthWaitingFor) {
+  OdometryBuffer b(config());  // max_gap_s 1.0
+  EXPECT_FALSE(b.worthWaiting(1.0));  // no odometry at all: nothing to wait for
+  for (double t : {10.0, 10.1, 10.2}) b.push({t, {t, 0.0, 0.0}});
+  EXPECT_EQ(b.priorAt(10.5).status, PriorStatus::NotCovered);
+  EXPECT_TRUE(b.worthWaiting(10.5));    // the next samples can cover it
+  EXPECT_TRUE(b.worthWaiting(11.2));    // max_gap_s past the newest: still
+  EXPECT_FALSE(b.worthWaiting(11.25));  // beyond: no real-time stream covers it in the wait
+  EXPECT_FALSE(b.worthWaiting(3610.2));  // a camera clock 1 h ahead of the odometry
+}
+
 TEST(OdometryBuffer, ThreeSamplesInARowFarInThePastAreAClockJumpBack) {
   service::OdometryConfig c = config();
   c.clock_jump_s = 10.0;

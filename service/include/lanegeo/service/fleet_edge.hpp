@@ -21,6 +21,9 @@ struct VehicleCallbacks {
   std::function<void(const core::StampedPose&)> on_odometry;
   std::function<void(core::DetectionFrame&&)> on_detections;
   std::function<void(const InitialPoseRequest&)> on_initial_pose;
+  /// Input samples lost in transit (gaps in a best-effort writer's sequence numbers).
+  std::function<void(std::uint64_t)> on_odometry_lost;
+  std::function<void(std::uint64_t)> on_detections_lost;
 };
 
 /// One vehicle's track as the shard serving it publishes it (lanegeo/fleet/state).

@@ -48,6 +48,12 @@ class OdometryBuffer {
   Prior priorAt(double stamp) const;
   /// Stamp of the newest pose, if any.
   std::optional<double> newestStamp() const;
+  /// Whether a frame at `stamp` that priorAt() finds NotCovered is worth waiting for: it is
+  /// at most max_gap_s past the newest pose. Further ahead, a real-time odometry stream
+  /// cannot deliver that much of its time within odometry.wait_ms without a gap the prior
+  /// may not span (a camera clock that is off, a stalled odometry): the frame is dropped
+  /// at once instead of holding a worker for the wait.
+  bool worthWaiting(double stamp) const;
   std::size_t size() const;
 
  private:

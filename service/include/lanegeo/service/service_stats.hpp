@@ -64,6 +64,8 @@ class ServiceStats {
   std::atomic<std::uint64_t> odometry_rejected_nonfinite{0};
   std::atomic<std::uint64_t> odometry_rejected_out_of_order{0};
   std::atomic<std::uint64_t> odometry_clock_jumps{0};  // clock jumps back (odometry.clock_jump_s)
+  // Detection points with a NaN/Inf coordinate (the Localizer ignores them; the frame goes on).
+  std::atomic<std::uint64_t> detection_points_rejected_nonfinite{0};
   std::atomic<std::uint64_t> initial_poses_received{0};
   std::atomic<std::uint64_t> initial_poses_applied{0};   // the Localizer re-initialised
   std::atomic<std::uint64_t> initial_poses_rejected{0};  // another frame_id, or not finite

@@ -1,6 +1,7 @@
 #include "lanegeo/service/fleet_node.hpp"
 
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 
 #include <mutex>
 
@@ -36,6 +37,26 @@ template <class Qos>
 Qos onDemand(Qos q) {
   q.endpoint().history_memory_policy = rtps::DYNAMIC_REUSABLE_MEMORY_MODE;
   return q;
+}
+
+/// The fleet's one participant receives every vehicle's samples on one UDP socket: a
+/// vehicle flooding it (1000 frames/s) filled the OS default receive buffer (208 KiB) while
+/// the receive thread waited for a core, and the kernel dropped the other vehicles' frames
+/// too (test_fleet_bad_input, 1-2 frames of each good vehicle). A UDP transport of the
+/// profile without a receiveBufferSize gets this one (the kernel caps it at
+/// net.core.rmem_max); the profile's own size, if any, stands.
+constexpr std::uint32_t kFleetReceiveBufferBytes = 8U << 20;
+
+void enlargeReceiveBuffers(fdds::DomainParticipantQos& qos) {
+  for (auto& t : qos.transport().user_transports) {
+    const auto udp = std::dynamic_pointer_cast<eprosima::fastdds::rtps::UDPTransportDescriptor>(t);
+    if (!udp || udp->receiveBufferSize != 0) continue;
+    auto own = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
+    if (const auto v4 = std::dynamic_pointer_cast<eprosima::fastdds::rtps::UDPv4TransportDescriptor>(udp)) *own = *v4;
+    else continue;  // UDPv6: left as the profile has it
+    own->receiveBufferSize = kFleetReceiveBufferBytes;  // a copy: the profile's descriptor is shared
+    t = own;
+  }
 }
 
 /// Reports remote lane_markings writers of the LaneMarkingArray type.
@@ -155,6 +176,7 @@ class FleetNode : public FleetEdge {
     options.profile_file = config.dds_profile;
     options.domain_id = config.domain_id;
     options.name = "lanegeo_fleet" + ns;
+    options.adjust_qos = enlargeReceiveBuffers;
     participant_ = std::make_unique<dds::Participant>(options, &discovery_, fdds::StatusMask::none());
     auto& p = *participant_;
     shards_ = std::make_unique<ShardChannel>(p, mutex_, config, cb);

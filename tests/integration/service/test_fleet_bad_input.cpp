@@ -179,10 +179,12 @@ TEST(FleetBadInput, BadVehiclesNeitherStarveNorStopTheGoodOnes) {
     EXPECT_LE(maxPositionDifference(pb, pa, &matched), 1e-3);
     EXPECT_EQ(matched, pa.size());
     const auto la = alone.latency[static_cast<std::size_t>(k - 1)], lb = beside.latency[static_cast<std::size_t>(k - 1)];
-    std::cout << car << ": " << pb.size() << " poses; alone: dropped " << counter(a, "frames_dropped") << ", latency p50 "
-              << la.first << " p99 " << la.second << " ms (service p99 " << a.at("latency_p99_ms")
-              << "); beside the bad ones: dropped " << counter(b, "frames_dropped") << ", latency p50 " << lb.first
-              << " p99 " << lb.second << " ms (service p99 " << b.at("latency_p99_ms") << ")\n";
+    std::cout << car << ": " << pa.size() << " / " << pb.size() << " poses; alone: dropped " << counter(a, "frames_dropped")
+              << ", lost in transit " << counter(a, "frames_lost_in_transit") << ", latency p50 " << la.first << " p99 "
+              << la.second << " ms (service p99 " << a.at("latency_p99_ms") << "); beside the bad ones: dropped "
+              << counter(b, "frames_dropped") << ", lost in transit " << counter(b, "frames_lost_in_transit")
+              << ", latency p50 " << lb.first << " p99 " << lb.second << " ms (service p99 " << b.at("latency_p99_ms")
+              << ")\n";
   }
 
   // The flooder's drops are its own (the good vehicles dropped none, above).

@@ -55,7 +55,8 @@ void writeShiftedDataset(const std::string& from, const std::string& to, double 
   out.close();
 }
 
-BadVehicles::BadVehicles(std::uint32_t domain) : domain_(domain) {
+BadVehicles::BadVehicles(std::uint32_t domain, dds::Reliability reliability)
+    : domain_(domain), reliability_(reliability) {
   cli::DdsClientOptions o;
   o.domain_id = domain;
   o.profile_file = loopbackProfile();
@@ -83,7 +84,7 @@ cli::ServiceLink& BadVehicles::addLink(const std::string& ns) {
   o.domain_id = domain_;
   o.profile_file = loopbackProfile();
   o.ros_namespace = ns;
-  links_.push_back(std::make_unique<cli::ServiceLink>(*participant_, o, dds::Reliability::BestEffort));
+  links_.push_back(std::make_unique<cli::ServiceLink>(*participant_, o, reliability_));
   return *links_.back();
 }
 

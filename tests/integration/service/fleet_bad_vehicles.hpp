@@ -15,6 +15,7 @@
 
 #include "dds_service_link.hpp"
 #include "lanegeo/dds/participant.hpp"
+#include "lanegeo/dds/topics.hpp"
 
 namespace lanegeo::test {
 
@@ -34,7 +35,9 @@ struct BadVehicleCounts {
 
 class BadVehicles {
  public:
-  explicit BadVehicles(std::uint32_t domain);
+  /// Input writers of `reliability` (as the service's readers: a reliable reader matches
+  /// no best-effort writer).
+  BadVehicles(std::uint32_t domain, dds::Reliability reliability);
   ~BadVehicles();  // joins
   BadVehicles(const BadVehicles&) = delete;
   BadVehicles& operator=(const BadVehicles&) = delete;
@@ -57,6 +60,7 @@ class BadVehicles {
   bool matched(cli::ServiceLink& link, const std::string& who);
 
   std::uint32_t domain_;
+  dds::Reliability reliability_;
   std::unique_ptr<dds::Participant> participant_;
   std::vector<std::unique_ptr<cli::ServiceLink>> links_;  // before the threads: they use them
   std::vector<std::thread> threads_;

@@ -315,7 +315,8 @@ std::vector<std::unique_ptr<ChildProcess>> startFleetReplays(const TempDir& tmp,
                                  "--max-frames", std::to_string(o.frames), "--record", tmp / (car + ".tum"),
                                  "--timeout-ms", std::to_string(o.timeout_ms), "--discovery-timeout-ms",
                                  std::to_string(o.discovery_timeout_ms), "--domain", std::to_string(domain),
-                                 "--dds-profile", o.profile.empty() ? loopbackProfile() : o.profile},
+                                 "--dds-profile", o.profile.empty() ? loopbackProfile() : o.profile,
+                                 "--reliability", o.reliability},
         tmp / (car + ".out"), tmp / (car + ".err")));
   }
   return replays;

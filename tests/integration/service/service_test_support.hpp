@@ -179,6 +179,7 @@ struct FleetReplays {
   int frames = 0;          // --max-frames
   int timeout_ms = 3000, discovery_timeout_ms = 20000;
   std::string profile;
+  std::string reliability = "best_effort";  // --reliability of the input writers
 };
 std::vector<std::unique_ptr<ChildProcess>> startFleetReplays(const TempDir& tmp, const std::vector<std::string>& datasets,
                                                              std::uint32_t domain, const FleetReplays& o);

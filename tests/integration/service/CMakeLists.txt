@@ -53,8 +53,12 @@ lanegeo_add_gtest(NAME test_fleet_bad_input
 target_include_directories(test_fleet_bad_input PRIVATE ${PROJECT_SOURCE_DIR}/clients/src)
 target_link_libraries(test_fleet_bad_input PRIVATE CLI11::CLI11)
 target_compile_definitions(test_fleet_bad_input PRIVATE LANEGEO_FLEET_TEST_GHOSTS=${LANEGEO_FLEET_TEST_GHOSTS})
+# `lanegeo fleet-sim` (3 vehicles, 4 s at 10 Hz) against a spawned --fleet service: what it
+# prints against what it records (~15 s).
+lanegeo_add_gtest(NAME test_fleet_sim SOURCES test_fleet_sim.cpp
+                  LIBS lanegeo_service_test_support lanegeo_eval LABELS integration TIMEOUT 180)
 foreach(t test_service_replay test_service_load_map test_service_bad_samples test_service_timing_faults test_fleet_replay
-          test_fleet_shards_failover test_fleet_join test_fleet_bad_input)
+          test_fleet_shards_failover test_fleet_join test_fleet_bad_input test_fleet_sim)
   add_dependencies(${t} ${service_test_deps})
 endforeach()
 # Issue 15: /tf, initialpose and topic remapping over DDS (endpoints of its own, the client's

@@ -54,7 +54,9 @@ service:
     vehicles: []                 # allow-list of vehicle namespaces (car17 or /car17); [] = any
     pattern: ""                  # ECMAScript regex (<= 256 characters) a namespace (without the leading /) must match; "" = any
                                  # (with both set, either admits a vehicle)
-    max_vehicles: 1000           # vehicles served at once; further discovered ones are refused (counted)
+    max_vehicles: 1000           # vehicles served at once; further discovered ones are refused (counted);
+                                 # first come, first served: a refused one is served when discovered again
+                                 # (a new lane_markings writer) once a slot is free
     idle_timeout_s: 30.0         # s, a vehicle without odometry or detections this long is retired
                                  # (its readers and writers deleted)
     shard_id: ""                 # this shard's id among the fleet's shards ("" = <host>-<pid>); each
@@ -72,6 +74,7 @@ service:
     max_gap_s: 1.0               # s, never interpolate the prior across a longer gap
     max_extrapolation_s: 0.05    # s, hold the newest/oldest pose this far beyond its stamp
     wait_ms: 100                 # ms, a frame not yet covered by odometry waits this long, then is dropped
+                                 # (one more than max_gap_s past the newest odometry pose is dropped at once)
     timeout_s: 1.0               # s, no odometry for longer: state DEGRADED
   detections:
     queue_size: 10               # frames waiting for the worker (per vehicle in a fleet); beyond, the

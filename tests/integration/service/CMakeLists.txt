@@ -1,7 +1,7 @@
 # lanegeo-service as a subprocess (build/bin/lanegeo-service, loopback profile, a domain
 # per test process), driven by the `lanegeo` client commands and by direct DDS endpoints.
 # Each test is bounded by its TIMEOUT; the service is stopped by PID with SIGTERM.
-add_library(lanegeo_service_test_support STATIC service_test_support.cpp)
+add_library(lanegeo_service_test_support STATIC service_test_support.cpp diagnostics_monitor.cpp)
 target_include_directories(lanegeo_service_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lanegeo_service_test_support PUBLIC lanegeo_dds lanegeo_io)
 lanegeo_target_warnings(lanegeo_service_test_support)

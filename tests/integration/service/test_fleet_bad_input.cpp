@@ -10,7 +10,8 @@
 // The good vehicles lose no frame and their trajectories equal those of their run alone; the
 // flooder's drops are counted against it only; the NaN samples are rejected and counted; the
 // 1 h vehicle is served like any other; the camera-skewed one has every frame dropped as
-// odometry_not_covered without holding a worker; the fleet serves at most max_vehicles.
+// odometry_not_covered (at once, without holding a worker: test_fleet_service); the fleet
+// serves at most max_vehicles and refuses each further namespace once.
 #include <gtest/gtest.h>
 
 #include <fstream>

@@ -57,6 +57,8 @@ service:
     max_vehicles: 1000           # vehicles served at once; further discovered ones are refused (counted);
                                  # first come, first served: a refused one is served when discovered again
                                  # (a new lane_markings writer) once a slot is free
+    max_frame_rate_hz: 50.0      # Hz, a vehicle's frames start at most this often (0 = no cap): one that
+                                 # floods costs at most this share of a worker, its excess overflows its queue
     idle_timeout_s: 30.0         # s, a vehicle without odometry or detections this long is retired
                                  # (its readers and writers deleted)
     shard_id: ""                 # this shard's id among the fleet's shards ("" = <host>-<pid>); each

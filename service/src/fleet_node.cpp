@@ -42,19 +42,18 @@ Qos onDemand(Qos q) {
 /// The fleet's one participant receives every vehicle's samples on one UDP socket: a
 /// vehicle flooding it (1000 frames/s) filled the OS default receive buffer (208 KiB) while
 /// the receive thread waited for a core, and the kernel dropped the other vehicles' frames
-/// too (test_fleet_bad_input, 1-2 frames of each good vehicle). A UDP transport of the
-/// profile without a receiveBufferSize gets this one (the kernel caps it at
-/// net.core.rmem_max); the profile's own size, if any, stands.
+/// too (test_fleet_bad_input with best-effort inputs: 1-2 frames of each good vehicle). A
+/// UDPv4 transport of the profile without a receiveBufferSize gets this one (the kernel
+/// caps it at net.core.rmem_max); the profile's own size, if any, stands.
 constexpr std::uint32_t kFleetReceiveBufferBytes = 8U << 20;
 
 void enlargeReceiveBuffers(fdds::DomainParticipantQos& qos) {
+  using Udp = eprosima::fastdds::rtps::UDPv4TransportDescriptor;
   for (auto& t : qos.transport().user_transports) {
-    const auto udp = std::dynamic_pointer_cast<eprosima::fastdds::rtps::UDPTransportDescriptor>(t);
+    const auto udp = std::dynamic_pointer_cast<Udp>(t);  // UDPv6 and the others as the profile has them
     if (!udp || udp->receiveBufferSize != 0) continue;
-    auto own = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
-    if (const auto v4 = std::dynamic_pointer_cast<eprosima::fastdds::rtps::UDPv4TransportDescriptor>(udp)) *own = *v4;
-    else continue;  // UDPv6: left as the profile has it
-    own->receiveBufferSize = kFleetReceiveBufferBytes;  // a copy: the profile's descriptor is shared
+    auto own = std::make_shared<Udp>(*udp);  // a copy: the profile's descriptor is shared
+    own->receiveBufferSize = kFleetReceiveBufferBytes;
     t = own;
   }
 }

@@ -37,7 +37,8 @@ bool admitsVehicle(const FleetConfig& fleet, const std::string& ns) {
 FleetService::FleetService(ServiceConfig config, const FleetEdgeFactory& make_edge)
     : config_(withShardId(std::move(config))),
       scheduler_(config_.workers, config_.detections.queue_size,
-                 [this](const std::string& ns, QueuedFrame&& f) { process(ns, std::move(f)); }),
+                 [this](const std::string& ns, QueuedFrame&& f) { process(ns, std::move(f)); },
+                 config_.fleet.max_frame_rate_hz),
       shards_(config_.fleet.shard_id) {
   maps_.set(loadStartupMap(config_));
   FleetCallbacks cb;

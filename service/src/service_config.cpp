@@ -200,6 +200,7 @@ void readService(Section s, ServiceConfig& c) {
   });
   f.get<std::size_t>("max_vehicles", c.fleet.max_vehicles, atLeastOne);
   f.get<double>("idle_timeout_s", c.fleet.idle_timeout_s, positive);
+  f.get<double>("max_frame_rate_hz", c.fleet.max_frame_rate_hz, nonNegative);
   f.get<std::string>("shard_id", c.fleet.shard_id, [](const std::string& id) {
     if (id.size() > 63) return std::string("at most 63 characters");
     for (const char ch : id)

@@ -1,6 +1,7 @@
 #include "lanegeo/service/session_scheduler.hpp"
 
 #include <algorithm>
+#include <iterator>
 
 namespace lanegeo::service {
 
@@ -13,10 +14,13 @@ std::size_t workersOrCores(std::size_t workers) {
 
 }  // namespace
 
-SessionScheduler::SessionScheduler(std::size_t workers, std::size_t queue_size, Process process)
+SessionScheduler::SessionScheduler(std::size_t workers, std::size_t queue_size, Process process, double max_rate_hz)
     : worker_count_(workersOrCores(workers)),
       queue_size_(std::max<std::size_t>(1, queue_size)),
-      process_(std::move(process)) {}
+      process_(std::move(process)),
+      min_interval_(max_rate_hz > 0.0 ? std::chrono::duration_cast<Clock::duration>(
+                                            std::chrono::duration<double>(1.0 / max_rate_hz))
+                                      : Clock::duration::zero()) {}
 
 SessionScheduler::~SessionScheduler() { stop(); }
 
@@ -51,11 +55,27 @@ bool SessionScheduler::push(const std::string& vehicle, QueuedFrame frame) {
     }
     lane.frames.push_back(std::move(frame));
     if (lane.waiting || lane.running) return dropped;
-    lane.waiting = true;
-    ready_.push_back(vehicle);
+    makeReady(vehicle, lane);
   }
   work_cv_.notify_one();
   return dropped;
+}
+
+void SessionScheduler::makeReady(const std::string& vehicle, Lane& lane) {
+  lane.waiting = true;
+  if (Clock::now() >= lane.not_before) {
+    ready_.push_back(vehicle);
+  } else {
+    deferred_.emplace(lane.not_before, vehicle);
+  }
+}
+
+void SessionScheduler::releaseDeferred() {
+  const auto now = Clock::now();
+  while (!deferred_.empty() && (stopping_ || deferred_.begin()->first <= now)) {
+    ready_.push_back(deferred_.begin()->second);
+    deferred_.erase(deferred_.begin());
+  }
 }
 
 std::size_t SessionScheduler::remove(const std::string& vehicle) {
@@ -65,6 +85,7 @@ std::size_t SessionScheduler::remove(const std::string& vehicle) {
   idle_cv_.wait(lock, [&] { return !it->second.running; });
   const std::size_t discarded = it->second.frames.size();
   ready_.erase(std::remove(ready_.begin(), ready_.end(), vehicle), ready_.end());
+  for (auto d = deferred_.begin(); d != deferred_.end();) d = d->second == vehicle ? deferred_.erase(d) : std::next(d);
   lanes_.erase(it);
   return discarded;
 }
@@ -84,8 +105,19 @@ std::size_t SessionScheduler::queued(const std::string& vehicle) const {
 void SessionScheduler::workerLoop() {
   std::unique_lock<std::mutex> lock(mutex_);
   while (true) {
-    // Stop once nothing is queued and no frame runs (a running one may requeue its vehicle).
-    work_cv_.wait(lock, [this] { return !ready_.empty() || (stopping_ && running_ == 0); });
+    // Stop once nothing is queued and no frame runs (a running one may requeue its vehicle);
+    // a vehicle held back by the rate cap wakes a worker at its time.
+    const auto ready = [this] {
+      releaseDeferred();
+      return !ready_.empty() || (stopping_ && running_ == 0 && deferred_.empty());
+    };
+    while (!ready()) {
+      if (deferred_.empty()) {
+        work_cv_.wait(lock);
+      } else {
+        work_cv_.wait_until(lock, deferred_.begin()->first);
+      }
+    }
     if (ready_.empty()) {
       work_cv_.notify_all();  // let the other workers see the end too
       return;
@@ -95,6 +127,7 @@ void SessionScheduler::workerLoop() {
     Lane& lane = lanes_.at(vehicle);  // std::map: stable while unlocked
     lane.waiting = false;
     lane.running = true;
+    lane.not_before = Clock::now() + min_interval_;
     QueuedFrame frame = std::move(lane.frames.front());
     lane.frames.pop_front();
     ++running_;
@@ -103,10 +136,7 @@ void SessionScheduler::workerLoop() {
     lock.lock();
     --running_;
     lane.running = false;
-    if (!lane.frames.empty()) {  // its next frame waits behind the vehicles already ready
-      lane.waiting = true;
-      ready_.push_back(vehicle);
-    }
+    if (!lane.frames.empty()) makeReady(vehicle, lane);  // behind the vehicles already ready
     idle_cv_.notify_all();
     work_cv_.notify_all();
   }

@@ -210,6 +210,9 @@ TEST(FleetBadInput, BadVehiclesNeitherStarveNorStopTheGoodOnes) {
   EXPECT_LE(counter(flood, "frames_received") + counter(flood, "frames_lost_in_transit"), sent.flood_frames);
   EXPECT_GE(counter(flood, "frames_received") + counter(flood, "frames_lost_in_transit"), sent.flood_frames * 99 / 100);
   EXPECT_GE(counter(flood, "dropped_queue_overflow"), 1U);
+  // fleet.max_frame_rate_hz (50): its frames start >= 20 ms apart, so over its 5 s at most
+  // 250, and the 10 left in its queue after (a loaded host only lowers this).
+  EXPECT_LE(counter(flood, "frames_processed"), 50U * 5U + 10U + 1U);
   EXPECT_EQ(counter(flood, "frames_processed") + counter(flood, "frames_dropped"), counter(flood, "frames_received"));
 
   // The NaN vehicle: every NaN pose and point rejected and counted; its other frames served.

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <thread>
 #include <map>
@@ -135,6 +136,53 @@ TEST(SessionScheduler, RemoveWaitsForTheRunningFrameAndDiscardsTheQueued) {
   // Frames 1 and 2 of the removed vehicle never ran; the other vehicle's did.
   const std::vector<std::pair<std::string, double>> expected = {{"old", 0}, {"other", 0}};
   EXPECT_EQ(log.runs, expected);
+}
+
+// fleet.max_frame_rate_hz: a vehicle flooding frames starts them at most that often, and
+// the other vehicles are not held back by it; stop() still runs every queued frame at once.
+TEST(SessionScheduler, ARateCapHoldsAFloodingVehicleBackAndNotTheOthers) {
+  using Clock = std::chrono::steady_clock;
+  std::mutex mutex;
+  std::vector<std::pair<std::string, Clock::time_point>> starts;
+  SessionScheduler s(
+      1, 100,
+      [&](const std::string& v, QueuedFrame&&) {
+        std::lock_guard<std::mutex> lock(mutex);
+        starts.emplace_back(v, Clock::now());
+      },
+      20.0);  // 50 ms between one vehicle's frames
+  s.start();
+  for (int i = 0; i < 6; ++i) s.push("flood", frameAt(i));
+  s.push("good", frameAt(0));
+  const auto deadline = Clock::now() + std::chrono::seconds(10);
+  while (Clock::now() < deadline) {
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      if (starts.size() == 7) break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  s.stop();
+  ASSERT_EQ(starts.size(), 7U);
+  std::vector<Clock::time_point> flood;
+  std::size_t good_at = 0;
+  for (std::size_t k = 0; k < starts.size(); ++k) {
+    if (starts[k].first == "flood") flood.push_back(starts[k].second);
+    else good_at = k;
+  }
+  ASSERT_EQ(flood.size(), 6U);
+  for (std::size_t k = 1; k < flood.size(); ++k) {  // a loaded host can only lengthen them
+    EXPECT_GE(flood[k] - flood[k - 1], std::chrono::milliseconds(50)) << "flood frame " << k;
+  }
+  EXPECT_LE(good_at, 2U) << "the good vehicle waited behind the flood's cap";
+
+  // stop() drains at once: the cap does not delay shutdown's frames.
+  std::atomic<int> ran{0};
+  SessionScheduler t(1, 100, [&](const std::string&, QueuedFrame&&) { ran++; }, 0.001);  // one per 1000 s
+  t.start();
+  for (int i = 0; i < 5; ++i) t.push("flood", frameAt(i));
+  t.stop();
+  EXPECT_EQ(ran, 5);
 }
 
 TEST(SessionScheduler, ZeroWorkersMeansOnePerHardwareThread) {

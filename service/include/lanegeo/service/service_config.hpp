@@ -51,6 +51,8 @@ struct FleetConfig {
   std::string pattern;                 // ECMAScript regex a namespace (without "/") must match; "" = any
   std::size_t max_vehicles = 1000;     // vehicles served at once; further ones are ignored (counted)
   double idle_timeout_s = 30.0;        // a vehicle silent this long is retired, its DDS entities deleted (s)
+  double max_frame_rate_hz = 50.0;     // a vehicle's frames start at most this often (Hz; 0 = no cap): one
+                                       // flooding frames costs at most this share of a worker
   // Shards (several fleet processes split the vehicles; rendezvous.hpp, fleet_shards.hpp).
   std::string shard_id;                // this shard's id on lanegeo/fleet/shards ("" = <host>-<pid>)
   double shard_lease_s = 1.0;          // liveliness lease of a shard's announcement: silent this long = dead (s)

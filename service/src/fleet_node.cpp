@@ -1,6 +1,7 @@
 #include "lanegeo/service/fleet_node.hpp"
 
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 
 #include <mutex>
 
@@ -38,6 +39,25 @@ Qos onDemand(Qos q) {
   return q;
 }
 
+/// The fleet's one participant receives every vehicle's samples on one UDP socket: a
+/// vehicle flooding it (1000 frames/s) filled the OS default receive buffer (208 KiB) while
+/// the receive thread waited for a core, and the kernel dropped the other vehicles' frames
+/// too (test_fleet_bad_input with best-effort inputs: 1-2 frames of each good vehicle). A
+/// UDPv4 transport of the profile without a receiveBufferSize gets this one (the kernel
+/// caps it at net.core.rmem_max); the profile's own size, if any, stands.
+constexpr std::uint32_t kFleetReceiveBufferBytes = 8U << 20;
+
+void enlargeReceiveBuffers(fdds::DomainParticipantQos& qos) {
+  using Udp = eprosima::fastdds::rtps::UDPv4TransportDescriptor;
+  for (auto& t : qos.transport().user_transports) {
+    const auto udp = std::dynamic_pointer_cast<Udp>(t);  // UDPv6 and the others as the profile has them
+    if (!udp || udp->receiveBufferSize != 0) continue;
+    auto own = std::make_shared<Udp>(*udp);  // a copy: the profile's descriptor is shared
+    own->receiveBufferSize = kFleetReceiveBufferBytes;
+    t = own;
+  }
+}
+
 /// Reports remote lane_markings writers of the LaneMarkingArray type.
 class DiscoveryListener : public fdds::DomainParticipantListener {
  public:
@@ -69,11 +89,13 @@ class VehicleNode : public SessionOutput {
     odometry_listener_ = makeListener<nav_msgs::msg::Odometry>(
         [f = cb.on_odometry](const nav_msgs::msg::Odometry& m, const fdds::SampleInfo&) {
           f(dds::fromOdometryMsg(m));
-        });
+        },
+        cb.on_odometry_lost);
     markings_listener_ = makeListener<lanegeo_msgs::msg::LaneMarkingArray>(
         [f = cb.on_detections](const lanegeo_msgs::msg::LaneMarkingArray& m, const fdds::SampleInfo&) {
           f(dds::fromMsg(m));
-        });
+        },
+        cb.on_detections_lost);
     initial_pose_listener_ = makeListener<geometry_msgs::msg::PoseWithCovarianceStamped>(
         [f = cb.on_initial_pose](const geometry_msgs::msg::PoseWithCovarianceStamped& m, const fdds::SampleInfo&) {
           if (f) f(fromInitialPoseMsg(m));
@@ -153,6 +175,7 @@ class FleetNode : public FleetEdge {
     options.profile_file = config.dds_profile;
     options.domain_id = config.domain_id;
     options.name = "lanegeo_fleet" + ns;
+    options.adjust_qos = enlargeReceiveBuffers;
     participant_ = std::make_unique<dds::Participant>(options, &discovery_, fdds::StatusMask::none());
     auto& p = *participant_;
     shards_ = std::make_unique<ShardChannel>(p, mutex_, config, cb);

@@ -15,11 +15,6 @@
 #include <stdexcept>
 #include <thread>
 
-#include "diagnostic_msgs/msg/DiagnosticArrayPubSubTypes.h"
-#include "lanegeo/dds/participant.hpp"
-#include "lanegeo/dds/topics.hpp"
-#include "lanegeo/dds/wait.hpp"
-
 extern char** environ;
 
 namespace lanegeo::test {
@@ -203,59 +198,6 @@ ServiceUnderTest::ServiceUnderTest(const std::string& config_path, const std::st
   }
 }
 
-namespace {
-std::map<std::string, std::string> keyValues(const diagnostic_msgs::msg::DiagnosticArray& msg) {
-  std::map<std::string, std::string> out;
-  for (const auto& st : msg.status())
-    for (const auto& kv : st.values()) out[kv.key()] = kv.value();
-  return out;
-}
-}  // namespace
-
-struct DiagnosticsMonitor::Impl {
-  dds::Participant participant;
-  eprosima::fastdds::dds::DataReader* reader = nullptr;
-  explicit Impl(const dds::ParticipantOptions& o) : participant(o) {}
-};
-
-DiagnosticsMonitor::DiagnosticsMonitor(std::uint32_t domain, const std::string& profile) {
-  dds::ParticipantOptions o;
-  o.profile_file = profile.empty() ? loopbackProfile() : profile;
-  o.domain_id = domain;
-  o.name = "lanegeo_test_diagnostics_monitor";
-  impl_ = std::make_unique<Impl>(o);
-  impl_->reader = &impl_->participant.createReader(
-      impl_->participant.topic<diagnostic_msgs::msg::DiagnosticArrayPubSubType>(
-          dds::topicName("", dds::names::kDiagnostics)),
-      dds::readerQos(dds::Reliability::Reliable, 10));
-}
-
-DiagnosticsMonitor::~DiagnosticsMonitor() = default;
-
-std::map<std::string, std::string> DiagnosticsMonitor::waitFor(
-    const std::function<bool(const std::map<std::string, std::string>&)>& predicate,
-    std::chrono::milliseconds timeout) {
-  const auto deadline = std::chrono::steady_clock::now() + timeout;
-  std::map<std::string, std::string> last;
-  diagnostic_msgs::msg::DiagnosticArray msg;
-  while (std::chrono::steady_clock::now() < deadline) {
-    if (!dds::takeOne(*impl_->reader, msg, std::chrono::milliseconds(200))) continue;
-    last = keyValues(msg);
-    if (predicate(last)) return last;
-  }
-  return last;
-}
-
-std::map<std::string, std::string> readDiagnostics(std::uint32_t domain,
-                                                   std::chrono::milliseconds timeout) {
-  return DiagnosticsMonitor(domain).waitFor([](const auto&) { return true; }, timeout);
-}
-
-std::uint64_t counter(const std::map<std::string, std::string>& d, const std::string& key) {
-  const auto it = d.find(key);
-  return it == d.end() ? 0 : std::stoull(it->second);
-}
-
 void appendNoTimeBudgets(const std::string& config_path) {
   std::ofstream(config_path, std::ios::app)
       << "localizer:\n  dcsac:\n    time_budget_ms: 1000000\n  graph:\n    max_solver_time_s: 1000\n";
@@ -292,7 +234,8 @@ std::vector<std::unique_ptr<ChildProcess>> startFleetReplays(const TempDir& tmp,
                                  "--max-frames", std::to_string(o.frames), "--record", tmp / (car + ".tum"),
                                  "--timeout-ms", std::to_string(o.timeout_ms), "--discovery-timeout-ms",
                                  std::to_string(o.discovery_timeout_ms), "--domain", std::to_string(domain),
-                                 "--dds-profile", o.profile.empty() ? loopbackProfile() : o.profile},
+                                 "--dds-profile", o.profile.empty() ? loopbackProfile() : o.profile,
+                                 "--reliability", o.reliability},
         tmp / (car + ".out"), tmp / (car + ".err")));
   }
   return replays;

@@ -6,7 +6,7 @@ JOBS ?= 2
 BUILD_TYPE ?= Release
 CMAKE_FLAGS ?=
 
-.PHONY: soak bench-fleet paper-tables all deps configure build demo test test-targets test-netns san-configure test-asan fuzz-build fuzz fuzz-smoke clean
+.PHONY: soak bench-fleet paper-tables all deps configure build demo test test-targets test-netns san-configure test-asan tsan-configure test-tsan fuzz-build fuzz fuzz-smoke clean
 
 all: build
 
@@ -79,11 +79,44 @@ san-configure: deps
 	  -DLANEGEO_BUILD_BENCHMARKS=OFF $(CMAKE_FLAGS)
 
 # make test-asan: the unit and integration suites under ASan + UBSan. ASAN_LABELS_EXCLUDE:
-# the labels left out (the two `slow` offline regressions take too long under ASan for CI).
-ASAN_LABELS_EXCLUDE ?= targets|slow
+# the labels left out: `targets` (not met, as in make test), `slow` (the two offline
+# regressions take too long under ASan for CI) and `realtime` (tests whose pass depends on
+# real-time throughput, which an instrumented build does not have; they stay in make test;
+# README.md, "Fuzzing and sanitizers").
+SAN_LABELS_EXCLUDE = targets|slow|realtime
+ASAN_LABELS_EXCLUDE ?= $(SAN_LABELS_EXCLUDE)
 test-asan: san-configure
 	cmake --build $(SAN_DIR) -j$(JOBS)
 	cd $(SAN_DIR) && $(SANITIZER_ENV) ctest --output-on-failure -LE '$(ASAN_LABELS_EXCLUDE)'
+
+# make test-tsan: ThreadSanitizer (clang-14, -fsanitize=thread, -O1) in TSAN_DIR, its own
+# build, on what runs threads: the service (its DDS listeners, worker and fleet scheduler),
+# the DDS tests and the service's unit tests (TSAN_TESTS; the `realtime` ones left out as in
+# test-asan). Fast DDS is not instrumented: tests/sanitizers/tsan.supp suppresses reports
+# whose frames are inside its libraries only, never ours.
+TSAN_DIR ?= build-tsan
+TSAN_TESTS ?= test_dds_type_names test_dds_convert test_dds_topics test_dds_fleet_convert \
+	test_dds_ros_names test_dds_type_support test_service_odometry_buffer test_service_frame_queue \
+	test_service_map_store test_service_status_report test_service_service_config \
+	test_service_session_scheduler test_service_load_map_admission test_service_rendezvous \
+	test_service_topic_names test_service_loop test_fleet_service test_fleet_shards test_markers \
+	test_dds_roundtrip test_loopback_profile test_dds_wire_faults test_service_replay \
+	test_service_load_map test_service_bad_samples test_service_timing_faults test_fleet_replay \
+	test_fleet_shards_failover test_fleet_join test_service_ros_interface test_service_markers \
+	test_service_wire_loss test_dds_security test_service_security
+TSAN_LABELS_EXCLUDE ?= $(SAN_LABELS_EXCLUDE)
+empty :=
+space := $(empty) $(empty)
+TSAN_ENV = TSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitizers/tsan.supp:second_deadlock_stack=1:print_suppressions=0
+tsan-configure: deps
+	cmake -S . -B $(TSAN_DIR) -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS_RELEASE=$(SANITIZER_OPT)" \
+	  -DCMAKE_C_COMPILER=$(FUZZ_CC) -DCMAKE_CXX_COMPILER=$(FUZZ_CXX) -DLANEGEO_SANITIZE=thread \
+	  -DLANEGEO_BUILD_TESTS=ON -DLANEGEO_BUILD_BENCHMARKS=OFF $(CMAKE_FLAGS)
+
+test-tsan: tsan-configure
+	cmake --build $(TSAN_DIR) -j$(JOBS) --target lanegeo lanegeo-service $(TSAN_TESTS)
+	cd $(TSAN_DIR) && $(TSAN_ENV) ctest --output-on-failure -LE '$(TSAN_LABELS_EXCLUDE)' \
+	  -R '^($(subst $(space),|,$(strip $(TSAN_TESTS))))$$'
 
 # make fuzz: every target FUZZ_SECONDS on its kept corpus + the seeds (the shared maps from
 # LANEGEO_DATA_DIR are cut into seeds at run time, never copied into the repository); new

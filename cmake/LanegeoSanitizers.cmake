@@ -21,9 +21,12 @@ if(LANEGEO_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
+# -fdebug-prefix-map: ccache hashes the working directory of a compile with debug info
+# (hash_dir), so without it a checkout at another path (a fresh clone, another worktree)
+# compiles every sanitizer object again; mapped to ".", the hash is the same at any path.
 if(LANEGEO_SANITIZE)
   add_compile_options(-fsanitize=${LANEGEO_SANITIZE} -fno-sanitize-recover=all
-                      -fno-omit-frame-pointer -g1)
+                      -fno-omit-frame-pointer -g1 -fdebug-prefix-map=${PROJECT_SOURCE_DIR}=.)
   add_link_options(-fsanitize=${LANEGEO_SANITIZE} -fno-sanitize-recover=all)
   message(STATUS "lanegeo: sanitizers ${LANEGEO_SANITIZE}")
 endif()

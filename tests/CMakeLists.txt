@@ -13,6 +13,7 @@ endif()
 if(TARGET lanegeo-service AND TARGET lanegeo)
   add_test(NAME fleet_hosts_netns
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/netns/fleet-hosts.sh ${CMAKE_BINARY_DIR})
-  set_tests_properties(fleet_hosts_netns PROPERTIES LABELS "integration;netns" TIMEOUT 360
+  lanegeo_scaled_timeout(netns_timeout 360)
+  set_tests_properties(fleet_hosts_netns PROPERTIES LABELS "integration;netns" TIMEOUT ${netns_timeout}
                        SKIP_RETURN_CODE 77)
 endif()

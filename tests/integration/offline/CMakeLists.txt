@@ -19,10 +19,12 @@ add_test(NAME offline_regression_real_maps COMMAND offline_regression_test
   --gtest_filter=*/karlsruhe:*/a9_motorway)
 # TIMEOUT is a hang guard, not a target: 360-390 s alone before the like-for-like baselines
 # (which now re-acquire, as the full method does); over 900 s at load 10.
+lanegeo_scaled_timeout(timeout_1500 1500)
+lanegeo_scaled_timeout(timeout_900 900)
 set_tests_properties(offline_regression_scenarios PROPERTIES
-  LABELS "integration;slow" TIMEOUT 1500 ENVIRONMENT "${offline_regression_test_TEST_ENVIRONMENT}")
+  LABELS "integration;slow" TIMEOUT ${timeout_1500} ENVIRONMENT "${offline_regression_test_TEST_ENVIRONMENT}")
 set_tests_properties(offline_regression_real_maps PROPERTIES
-  LABELS "integration;slow;targets" TIMEOUT 900
+  LABELS "integration;slow;targets" TIMEOUT ${timeout_900}
   ENVIRONMENT "${offline_regression_test_TEST_ENVIRONMENT}")
 
 # Multi-seed regression of issue 10: the full method on the envelope noise, both map styles,
@@ -42,9 +44,11 @@ add_test(NAME multi_seed_regression COMMAND multi_seed_regression_test
   --gtest_filter=${multi_seed_met})
 add_test(NAME multi_seed_regression_targets COMMAND multi_seed_regression_test
   --gtest_filter=${multi_seed_unmet})
+lanegeo_scaled_timeout(timeout_1200 1200)
+lanegeo_scaled_timeout(timeout_1800 1800)
 set_tests_properties(multi_seed_regression PROPERTIES
-  LABELS "integration;slow" TIMEOUT 1200
+  LABELS "integration;slow" TIMEOUT ${timeout_1200}
   ENVIRONMENT "${multi_seed_regression_test_TEST_ENVIRONMENT}")
 set_tests_properties(multi_seed_regression_targets PROPERTIES
-  LABELS "integration;slow;targets" TIMEOUT 1800
+  LABELS "integration;slow;targets" TIMEOUT ${timeout_1800}
   ENVIRONMENT "${multi_seed_regression_test_TEST_ENVIRONMENT}")

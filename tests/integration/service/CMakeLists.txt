@@ -11,16 +11,23 @@ set(service_test_deps lanegeo lanegeo-service)
 
 lanegeo_add_gtest(NAME test_service_replay SOURCES test_service_replay.cpp
                   LIBS lanegeo_service_test_support LABELS integration TIMEOUT 300)
+# SwapInTheMiddleOfAReplay replays at rate 1 and wants all 80 poses (label realtime).
 lanegeo_add_gtest(NAME test_service_load_map SOURCES test_service_load_map.cpp
-                  LIBS lanegeo_service_test_support LABELS integration TIMEOUT 200)
+                  LIBS lanegeo_service_test_support LABELS integration TIMEOUT 200
+                  REALTIME LoadMap.SwapInTheMiddleOfAReplay)
 # Drive the service with the client's own DDS endpoints (compiled in from clients/src):
 # bad samples, and (issue 12) detections before odometry, late / out-of-order odometry,
 # 1 000 stale frames, clock jumps of +-1 h (one fixture, input_samples_fixture.hpp).
+# KilledAndRestartedMidDriveTracksAgainWithin5sOfDrive drives at 10 Hz and wants 75 of 81
+# poses before the kill and TRACKING within 5 s of drive after it (label realtime).
+set(test_service_bad_samples_realtime "")
+set(test_service_timing_faults_realtime TimingFaults.KilledAndRestartedMidDriveTracksAgainWithin5sOfDrive)
 foreach(t test_service_bad_samples test_service_timing_faults)
   lanegeo_add_gtest(NAME ${t} SOURCES ${t}.cpp
                             ${PROJECT_SOURCE_DIR}/clients/src/dds_client.cpp
                             ${PROJECT_SOURCE_DIR}/clients/src/dds_service_link.cpp
-                    LIBS lanegeo_service_test_support LABELS integration TIMEOUT 300)
+                    LIBS lanegeo_service_test_support LABELS integration TIMEOUT 300
+                    REALTIME ${${t}_realtime})
   target_include_directories(${t} PRIVATE ${PROJECT_SOURCE_DIR}/clients/src)
   target_link_libraries(${t} PRIVATE CLI11::CLI11)
 endforeach()

@@ -73,10 +73,14 @@ FUZZ_CXX ?= clang++-14
 SANITIZER_ENV = ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1:new_delete_type_mismatch=0 \
 	UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	LSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitizers/lsan.supp:print_suppressions=0
+# SAN_FLEET_VEHICLES: the vehicles of test_fleet_replay under sanitizers (20 in make test):
+# 20 instrumented replays and offline runs did not finish in its 300 s under ASan on two
+# cores; 6 run the same code (discovery, one session each, the scheduler's turns).
+SAN_FLEET_VEHICLES ?= 6
 san-configure: deps
 	cmake -S . -B $(SAN_DIR) -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS_RELEASE=$(SANITIZER_OPT)" \
 	  -DCMAKE_C_COMPILER=$(FUZZ_CC) -DCMAKE_CXX_COMPILER=$(FUZZ_CXX) -DLANEGEO_FUZZ=ON -DLANEGEO_BUILD_TESTS=ON \
-	  -DLANEGEO_BUILD_BENCHMARKS=OFF $(CMAKE_FLAGS)
+	  -DLANEGEO_BUILD_BENCHMARKS=OFF -DLANEGEO_FLEET_TEST_VEHICLES=$(SAN_FLEET_VEHICLES) $(CMAKE_FLAGS)
 
 # make test-asan: the unit and integration suites under ASan + UBSan. ASAN_LABELS_EXCLUDE:
 # the labels left out: `targets` (not met, as in make test), `slow` (the two offline
@@ -111,7 +115,8 @@ TSAN_ENV = TSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitizers/tsan.supp:second
 tsan-configure: deps
 	cmake -S . -B $(TSAN_DIR) -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS_RELEASE=$(SANITIZER_OPT)" \
 	  -DCMAKE_C_COMPILER=$(FUZZ_CC) -DCMAKE_CXX_COMPILER=$(FUZZ_CXX) -DLANEGEO_SANITIZE=thread \
-	  -DLANEGEO_BUILD_TESTS=ON -DLANEGEO_BUILD_BENCHMARKS=OFF $(CMAKE_FLAGS)
+	  -DLANEGEO_BUILD_TESTS=ON -DLANEGEO_BUILD_BENCHMARKS=OFF -DLANEGEO_FLEET_TEST_VEHICLES=$(SAN_FLEET_VEHICLES) \
+	  $(CMAKE_FLAGS)
 
 test-tsan: tsan-configure
 	cmake --build $(TSAN_DIR) -j$(JOBS) --target lanegeo lanegeo-service $(TSAN_TESTS)

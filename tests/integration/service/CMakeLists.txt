@@ -43,12 +43,15 @@ target_compile_definitions(test_fleet_replay PRIVATE
 # Two --fleet shards, six real-time `lanegeo replay` vehicles, a kill -9 of one shard (~25 s):
 # the survivor takes the dead shard's vehicles over, warm. In `make test` since 2026-12-16
 # (before, 6 of 19 runs passed; the causes and the fixes are in README.md, "Several shards").
+# Label realtime (left out under sanitizers): its vehicles replay at 10 Hz and it wants most
+# of their poses; the instrumented shards process a few frames per second in all.
 lanegeo_add_gtest(NAME test_fleet_shards_failover SOURCES test_fleet_shards.cpp
-                  LIBS lanegeo_service_test_support lanegeo_service LABELS integration TIMEOUT 180)
+                  LIBS lanegeo_service_test_support lanegeo_service LABELS integration realtime TIMEOUT 180)
 # A discovery server on 127.0.0.1 (fast-discovery-server, Debian fastdds-tools) and the
 # shipped discovery profiles; two shards, eight real-time vehicles, a third shard joins (~25 s).
+# Label realtime, as test_fleet_shards_failover.
 lanegeo_add_gtest(NAME test_fleet_join SOURCES test_fleet_join.cpp
-                  LIBS lanegeo_service_test_support lanegeo_service LABELS integration TIMEOUT 180)
+                  LIBS lanegeo_service_test_support lanegeo_service LABELS integration realtime TIMEOUT 180)
 foreach(t test_service_replay test_service_load_map test_service_bad_samples test_service_timing_faults test_fleet_replay
           test_fleet_shards_failover test_fleet_join)
   add_dependencies(${t} ${service_test_deps})
@@ -70,9 +73,10 @@ target_include_directories(test_service_markers PRIVATE ${PROJECT_SOURCE_DIR}/cl
 target_link_libraries(test_service_markers PRIVATE CLI11::CLI11)
 add_dependencies(test_service_markers ${service_test_deps})
 # Issue 12: 0 / 10 / 25 / 50 % of the input messages lost on the wire (replay --drop-percent),
-# four services in turn, a 426-frame drive at 4x real time each (~1 min).
+# four services in turn, a 426-frame drive at 4x real time each (~1 min). Label realtime:
+# under ASan the service processed 26-64 of the frames of each replay, the rest overflowed.
 lanegeo_add_gtest(NAME test_service_wire_loss SOURCES test_service_wire_loss.cpp
-                  LIBS lanegeo_service_test_support lanegeo_eval LABELS integration TIMEOUT 300)
+                  LIBS lanegeo_service_test_support lanegeo_eval LABELS integration realtime TIMEOUT 300)
 add_dependencies(test_service_wire_loss ${service_test_deps})
 # Issue 12: `lanegeo bench soak` in short (1500 frames, ~20 s); the long run is `make soak`.
 lanegeo_add_gtest(NAME test_bench_soak SOURCES test_bench_soak.cpp

@@ -64,7 +64,7 @@ TEST(WindowGraph, RecoversKnownTrajectoryFromPerfectAssociations) {
     g.addFrame(0.1 * k, odo, odo, lms);
     const GraphSolveSummary s = g.solve();
     ASSERT_TRUE(s.usable);
-    EXPECT_EQ(s.landmark_residuals, 20U * std::min<std::size_t>(k + 1, 10));
+    EXPECT_EQ(s.landmark_residuals, 20U * std::min<std::size_t>(static_cast<std::size_t>(k) + 1, 10));
     const Pose2 err = truthAt(k).between(g.newestPose());
     if (k == 0) {
       // Alone, the first frame is pulled towards its odometry pose (kOffset away) by its

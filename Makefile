@@ -6,7 +6,7 @@ JOBS ?= 2
 BUILD_TYPE ?= Release
 CMAKE_FLAGS ?=
 
-.PHONY: soak bench-fleet paper-tables all deps configure build demo test test-targets test-netns san-configure test-asan tsan-configure test-tsan fuzz-build fuzz fuzz-smoke clean
+.PHONY: soak bench-fleet paper-tables all deps configure build demo test test-targets test-netns san-configure test-asan test-asan-ci tsan-configure test-tsan fuzz-build fuzz fuzz-smoke clean
 
 all: build
 
@@ -61,6 +61,8 @@ bench-fleet: build
 # coverage instrumentation) in SAN_DIR serves both the fuzz targets and the test suite: CI
 # compiles the sources once for both (README.md, "Fuzzing and sanitizers").
 SAN_DIR ?= build-fuzz
+empty :=
+space := $(empty) $(empty)
 FUZZ_DIR = $(SAN_DIR)
 # -O1: about 3x faster to compile than -O3 (Ceres and Eigen dominate); asserts (ours and
 # Eigen's) stay on, as fuzzing wants them.
@@ -87,11 +89,23 @@ san-configure: deps
 # regressions take too long under ASan for CI) and `realtime` (tests whose pass depends on
 # real-time throughput, which an instrumented build does not have; they stay in make test;
 # README.md, "Fuzzing and sanitizers").
+# ASAN_TARGETS / ASAN_TESTS narrow it (empty: every target, every test): .ci/run builds
+# and runs the service's fault-injection tests only (ASAN_CI_*), which fit the CI budget.
 SAN_LABELS_EXCLUDE = targets|slow|realtime
 ASAN_LABELS_EXCLUDE ?= $(SAN_LABELS_EXCLUDE)
+ASAN_TARGETS ?=
+ASAN_TESTS ?=
+ASAN_CI_TESTS = test_service_bad_samples test_service_timing_faults test_service_load_map test_dds_wire_faults
+ASAN_CI_ARGS = ASAN_TARGETS="lanegeo lanegeo-service $(ASAN_CI_TESTS)" \
+	ASAN_TESTS='^($(subst $(space),|,$(ASAN_CI_TESTS)))$$'
 test-asan: san-configure
-	cmake --build $(SAN_DIR) -j$(JOBS)
-	cd $(SAN_DIR) && $(SANITIZER_ENV) ctest --output-on-failure -LE '$(ASAN_LABELS_EXCLUDE)'
+	cmake --build $(SAN_DIR) -j$(JOBS) $(if $(strip $(ASAN_TARGETS)),--target $(ASAN_TARGETS))
+	cd $(SAN_DIR) && $(SANITIZER_ENV) ctest --output-on-failure -LE '$(ASAN_LABELS_EXCLUDE)' \
+	  $(if $(strip $(ASAN_TESTS)),-R '$(ASAN_TESTS)')
+
+# CI's part of make test-asan (.ci/run): about 10 min after make fuzz-smoke.
+test-asan-ci:
+	$(MAKE) test-asan $(ASAN_CI_ARGS)
 
 # make test-tsan: ThreadSanitizer (clang-14, -fsanitize=thread, -O1) in TSAN_DIR, its own
 # build, on what runs threads: the service (its DDS listeners, worker and fleet scheduler),
@@ -109,8 +123,6 @@ TSAN_TESTS ?= test_dds_type_names test_dds_convert test_dds_topics test_dds_flee
 	test_fleet_shards_failover test_fleet_join test_service_ros_interface test_service_markers \
 	test_service_wire_loss test_dds_security test_service_security
 TSAN_LABELS_EXCLUDE ?= $(SAN_LABELS_EXCLUDE)
-empty :=
-space := $(empty) $(empty)
 TSAN_ENV = TSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitizers/tsan.supp:second_deadlock_stack=1:print_suppressions=0
 tsan-configure: deps
 	cmake -S . -B $(TSAN_DIR) -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS_RELEASE=$(SANITIZER_OPT)" \

@@ -4,7 +4,11 @@
 # them into a static library <target>. One fastddsgen run per IDL file, each into its own
 # output folder (<build>/idl_gen/<pkg>/<kind>/<Name>/), so parallel builds never write the
 # same file twice. fastddsgen also re-emits the types an IDL file includes; only the file's
-# own Name.cxx / NamePubSubTypes.cxx are compiled from each folder.
+# own Name.cxx / NamePubSubTypes.cxx are compiled from each folder. Each run also has a
+# temporary directory of its own (-t): fastddsgen preprocesses every IDL file it reads into
+# <tmp>/<Name>.idl.cc, /tmp by default, so two runs reading the same file at once (in one
+# make -j2, or in two builds on one machine) wrote over each other's: truncated headers
+# (PoseWithCovarianceStamped/Pose.h of 1706 bytes) or a NullPointerException in fastddsgen.
 #
 # Generated headers include a type of the same folder by base name ("Point.h") and a type
 # of another package by its path ("builtin_interfaces/msg/Time.h"), so each run's own
@@ -32,10 +36,11 @@ function(lanegeo_idl_library target)
     set(outputs ${out}/${name}.h ${out}/${name}.cxx
                 ${out}/${name}PubSubTypes.h ${out}/${name}PubSubTypes.cxx
                 ${inc}/${name}.h ${inc}/${name}PubSubTypes.h)
+    set(tmp ${CMAKE_BINARY_DIR}/idl_gen_tmp/${subdir}/${name})
     add_custom_command(
       OUTPUT ${outputs}
-      COMMAND ${CMAKE_COMMAND} -E make_directory ${out}
-      COMMAND ${FASTDDSGEN_EXECUTABLE} -cs -typeros2 -replace
+      COMMAND ${CMAKE_COMMAND} -E make_directory ${out} ${tmp}
+      COMMAND ${FASTDDSGEN_EXECUTABLE} -cs -typeros2 -replace -t ${tmp}/
               -I ${A_IDL_ROOT} -d ${out} ${A_IDL_ROOT}/${rel}
       COMMAND ${CMAKE_COMMAND} -E make_directory ${inc}
       COMMAND ${CMAKE_COMMAND} -E copy ${out}/${name}.h ${out}/${name}PubSubTypes.h ${inc}/

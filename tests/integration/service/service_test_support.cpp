@@ -38,6 +38,12 @@ std::string loopbackProfile() { return sourceDir() + "/config/fastdds/loopback.x
 
 std::uint32_t serviceTestDomain() { return 100U + static_cast<std::uint32_t>(getpid()) % 100U; }
 
+std::chrono::milliseconds scaledGuard(std::chrono::milliseconds guard) {
+  const char* s = std::getenv("LANEGEO_TEST_TIME_SCALE");
+  const double scale = s != nullptr ? std::clamp(std::atof(s), 1.0, 20.0) : 1.0;
+  return std::chrono::milliseconds(static_cast<std::int64_t>(static_cast<double>(guard.count()) * scale));
+}
+
 TempDir::TempDir() {
   const char* base = std::getenv("TMPDIR");
   std::string templ = std::string(base != nullptr ? base : "/tmp") + "/lanegeo-test-XXXXXX";
@@ -130,7 +136,7 @@ std::optional<int> ChildProcess::wait(std::chrono::milliseconds timeout) {
 std::optional<int> ChildProcess::terminate(std::chrono::milliseconds grace) {
   if (!running()) return exit_code_;
   kill(pid_, SIGTERM);
-  if (wait(grace)) return exit_code_;
+  if (wait(scaledGuard(grace))) return exit_code_;
   kill(pid_, SIGKILL);
   int status = 0;
   waitpid(pid_, &status, 0);
@@ -148,7 +154,7 @@ CommandResult runCommand(const std::vector<std::string>& argv, const std::string
   const std::string stem = work_dir + "/cmd" + std::to_string(++counter);
   ChildProcess p(argv, stem + ".out", stem + ".err", env);
   CommandResult r;
-  const auto code = p.wait(timeout);
+  const auto code = p.wait(scaledGuard(timeout));
   if (code) {
     r.exit_code = *code;
   } else {
@@ -193,7 +199,7 @@ ServiceUnderTest::ServiceUnderTest(const std::string& config_path, const std::st
                                    const std::string& profile)
     : process_(serviceCommand(config_path, domain, extra_args, profile), work_dir + "/service.out",
                work_dir + "/service.err") {
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  const auto deadline = std::chrono::steady_clock::now() + scaledGuard(std::chrono::seconds(20));
   while (std::chrono::steady_clock::now() < deadline && process_.running()) {
     if (log().find("lanegeo-service: running") != std::string::npos) {
       started_ = true;

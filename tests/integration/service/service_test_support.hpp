@@ -26,6 +26,11 @@ std::string sourceDir();
 std::string loopbackProfile();
 /// A DDS domain of this test process's own (100..199), as tests/integration/dds does.
 std::uint32_t serviceTestDomain();
+/// `guard` times LANEGEO_TEST_TIME_SCALE (1..20; unset: 1), which CTest sets in sanitizer
+/// builds (LANEGEO_TEST_TIMEOUT_SCALE, cmake/LanegeoTesting.cmake). Only for hang guards:
+/// a child's SIGTERM grace, the service's start-up wait, a command's timeout; never for
+/// what a test asserts about time.
+std::chrono::milliseconds scaledGuard(std::chrono::milliseconds guard);
 
 /// A fresh directory under $TMPDIR (or /tmp), removed with its contents at destruction.
 class TempDir {

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <thread>
 
 #include "fake_edge.hpp"
@@ -14,16 +15,41 @@
 
 namespace lanegeo::test {
 
+/// Closed when a vehicle's entities are deleted: from then on its callbacks do nothing, as
+/// a deleted DDS reader calls no listener (one in progress finishes first). Without it a
+/// test calling a retired vehicle's callback used the service's freed Vehicle (UBSan in
+/// test_fleet_service under make test-asan).
+struct CallbackGate {
+  std::mutex mutex;
+  bool open = true;
+  template <class Fn>
+  static Fn guard(const std::shared_ptr<CallbackGate>& gate, Fn fn) {
+    return [gate, fn](auto&&... args) {
+      std::lock_guard<std::mutex> lock(gate->mutex);
+      if (gate->open && fn) fn(std::forward<decltype(args)>(args)...);
+    };
+  }
+  void close() {
+    std::lock_guard<std::mutex> lock(mutex);
+    open = false;
+  }
+};
+
 /// One vehicle's entities: a FakeEdge for what it publishes; counts its deletion.
 struct FakeVehicle : service::SessionOutput {
-  FakeVehicle(FakeEdge& out, std::atomic<int>& deleted) : out_(out), deleted_(deleted) {}
-  ~FakeVehicle() override { deleted_++; }
+  FakeVehicle(FakeEdge& out, std::atomic<int>& deleted, std::shared_ptr<CallbackGate> gate)
+      : out_(out), deleted_(deleted), gate_(std::move(gate)) {}
+  ~FakeVehicle() override {
+    gate_->close();
+    deleted_++;
+  }
   void publishPose(const core::Estimate& e) override { out_.publishPose(e); }
   void publishStatus(const service::StatusReport& s) override { out_.publishStatus(s); }
   void publishTransform(const service::TransformReport& t) override { out_.publishTransform(t); }
   void publishMarkers(const service::MarkerReport& m) override { out_.publishMarkers(m); }
   FakeEdge& out_;
   std::atomic<int>& deleted_;
+  std::shared_ptr<CallbackGate> gate_;
 };
 
 class FakeFleetEdge : public service::FleetEdge {
@@ -35,10 +61,11 @@ class FakeFleetEdge : public service::FleetEdge {
     if (!v)
       v = std::make_unique<FakeEdge>(
           service::EdgeCallbacks{cb.on_odometry, cb.on_detections, {}, cb.on_initial_pose, {}, {}});
-    v->callbacks.on_odometry = cb.on_odometry;
-    v->callbacks.on_detections = cb.on_detections;
-    v->callbacks.on_initial_pose = cb.on_initial_pose;
-    return std::make_unique<FakeVehicle>(*v, deleted);
+    auto gate = std::make_shared<CallbackGate>();
+    v->callbacks.on_odometry = CallbackGate::guard(gate, cb.on_odometry);
+    v->callbacks.on_detections = CallbackGate::guard(gate, cb.on_detections);
+    v->callbacks.on_initial_pose = CallbackGate::guard(gate, cb.on_initial_pose);
+    return std::make_unique<FakeVehicle>(*v, deleted, gate);
   }
   void publishDiagnostics(const std::vector<service::DiagnosticsReport>&) override {}
   void publishSnapshot(const service::VehicleSnapshot& s) override {

@@ -5,7 +5,9 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
+#include <cstdlib>
 #include <filesystem>
 #include <map>
 
@@ -68,7 +70,10 @@ TEST(FleetService, ServesEachVehicleAsTheLocalizerAloneAndRetiresTheSilent) {
   config.fleet.enabled = true;
   config.fleet.pattern = "car[0-9]+";
   config.fleet.max_vehicles = 2;
-  config.fleet.idle_timeout_s = 2.0;
+  // 2 s, times LANEGEO_TEST_TIME_SCALE under sanitizers: there a frame of the other vehicle
+  // can take longer than 2 s, and the vehicle waiting for it would retire mid-drive.
+  const char* scale = std::getenv("LANEGEO_TEST_TIME_SCALE");
+  config.fleet.idle_timeout_s = 2.0 * (scale != nullptr ? std::clamp(std::atof(scale), 1.0, 20.0) : 1.0);
   config.markers.enabled = true;  // per vehicle; the poses below must not change
   service::MapRequest request;  // the reference's copy of the map
   request.url = config.maps.startup;

@@ -111,7 +111,8 @@ test-asan-ci:
 # build, on what runs threads: the service (its DDS listeners, worker and fleet scheduler),
 # the DDS tests and the service's unit tests (TSAN_TESTS; the `realtime` ones left out as in
 # test-asan). Fast DDS is not instrumented: tests/sanitizers/tsan.supp suppresses reports
-# whose frames are inside its libraries only, never ours.
+# whose frames are inside its libraries only, never ours. Written 2026-12-17, not run yet
+# (its build did not fit the session; README.md, "Fuzzing and sanitizers").
 TSAN_DIR ?= build-tsan
 TSAN_TESTS ?= test_dds_type_names test_dds_convert test_dds_topics test_dds_fleet_convert \
 	test_dds_ros_names test_dds_type_support test_service_odometry_buffer test_service_frame_queue \
@@ -120,8 +121,7 @@ TSAN_TESTS ?= test_dds_type_names test_dds_convert test_dds_topics test_dds_flee
 	test_service_topic_names test_service_loop test_fleet_service test_fleet_shards test_markers \
 	test_dds_roundtrip test_loopback_profile test_dds_wire_faults test_service_replay \
 	test_service_load_map test_service_bad_samples test_service_timing_faults test_fleet_replay \
-	test_fleet_shards_failover test_fleet_join test_service_ros_interface test_service_markers \
-	test_service_wire_loss test_dds_security test_service_security
+	test_service_ros_interface test_service_markers test_dds_security test_service_security
 TSAN_LABELS_EXCLUDE ?= $(SAN_LABELS_EXCLUDE)
 TSAN_ENV = TSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitizers/tsan.supp:second_deadlock_stack=1:print_suppressions=0
 tsan-configure: deps

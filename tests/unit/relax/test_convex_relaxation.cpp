@@ -45,7 +45,7 @@ Scene scene() {
                              : points[i];
       // Small deterministic map error on the inliers (±1 cm), 2.6 m off for the outliers.
       const Eigen::Vector2d err = outlier ? Eigen::Vector2d(2.0, -1.7)
-                                          : Eigen::Vector2d(0.01 * std::sin(3.0 * static_cast<double>(i + j)),
+                                          : Eigen::Vector2d(0.01 * std::sin(3.0 * (static_cast<double>(i) + static_cast<double>(j))),
                                                             0.01 * std::cos(5.0 * static_cast<double>(i)));
       lm.landmark = t.rotation() * lm.detection + t.translation() + err;
       lm.normal = t.rotation() * (outlier ? Eigen::Vector2d(0, 1) : normals[i]);
@@ -138,8 +138,8 @@ TEST(ConvexRelaxation, EqualAlternativesGiveAMixtureAndSayIt) {
   core::WindowView v = view(s, g);
   v.prior_mean = Eigen::Vector3d(s.truth[0].x, s.truth[0].y + 1.0, s.truth[0].yaw);
   for (auto& f : v.frames) {
-    const Pose2 mid{s.truth[&f - &v.frames[0]].x, s.truth[&f - &v.frames[0]].y + 1.0,
-                    s.truth[&f - &v.frames[0]].yaw};
+    const auto k = static_cast<std::size_t>(&f - &v.frames[0]);
+    const Pose2 mid{s.truth[k].x, s.truth[k].y + 1.0, s.truth[k].yaw};
     f.odometry = mid;
     f.estimate = Eigen::Vector3d(mid.x, mid.y, mid.yaw);
   }

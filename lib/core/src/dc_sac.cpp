@@ -172,7 +172,7 @@ DcSacResult runDcSac(const std::vector<DalmrPoint>& det, const LocalMap& local,
     double best_sum = truncatedSum(det, subset, local, predicted, tau,
                                    std::numeric_limits<double>::infinity(), min_cos, &best_inliers);
     Pose2 best;  // identity
-    // Adaptive stop: Σ u_s of the scored hypotheses against -ln(1 - confidence).
+    // Adaptive stop: w² Σ u_s of the map pairs drawn against -ln(1 - confidence).
     const bool adaptive = cfg.stop_confidence > 0.0 && cfg.stop_confidence < 1.0;
     const double stop_evidence = adaptive ? -std::log1p(-cfg.stop_confidence) : 0.0;
     const double inv_subset = 1.0 / static_cast<double>(n_score);
@@ -189,7 +189,7 @@ DcSacResult runDcSac(const std::vector<DalmrPoint>& det, const LocalMap& local,
     const Frame2 inv(predicted.inverse());
     const double min_dot = std::cos(std::min(1.5, area.yaw_rad + cfg.tangent_tolerance_rad));
     const bool yaw_pretest = area.yaw_rad < 1.5;
-    const double tan_yaw = std::tan(std::min(area.yaw_rad, 1.5));
+    const double tan_yaw = yaw_pretest ? std::tan(area.yaw_rad) : 0.0;
     const double cos_parallel = std::cos(0.5);  // ≈ 29°: pairs below are "parallel"
     const std::size_t max_samples = 4 * cfg.max_hypotheses + 16;  // bounds empty samples too
     for (std::size_t sample = 0; sample < max_samples; ++sample) {

@@ -24,7 +24,8 @@ add_library(lanegeo_core
   src/residuals.cpp
   src/search_area.cpp
   src/window_graph.cpp
-  src/window_graph_robust.cpp)
+  src/window_graph_robust.cpp
+  src/window_normal_equations.cpp)
 target_include_directories(lanegeo_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(lanegeo_core PUBLIC Eigen3::Eigen Ceres::ceres PRIVATE nanoflann::nanoflann)
 set_target_properties(lanegeo_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -1,5 +1,6 @@
 #include "lanegeo/core/line_set_residual.hpp"
 
+#include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
@@ -36,6 +37,61 @@ bool LineSetResidual::Evaluate(double const* const* parameters, double* residual
     j.col(0) = s_.col(0);
     j.col(1) = s_.col(1);
     j.col(2) = c * s_.col(3) - s * s_.col(2);
+  }
+  return true;
+}
+
+EndSetResidual::EndSetResidual(double cauchy_scale) {
+  if (cauchy_scale > 0.0) loss_.emplace(cauchy_scale);
+}
+
+void EndSetResidual::add(const Eigen::Vector2d& d, const Eigen::Vector2d& l, const Eigen::Matrix2d& covariance) {
+  // As PointToPointResidual: Ω = Σ⁻¹ = LᵀL with L upper triangular.
+  ends_.push_back({d, l, Eigen::Matrix2d(covariance.inverse()).llt().matrixU()});
+}
+
+namespace {
+
+/// Lower-triangular L with L Lᵀ = G for a positive semi-definite G: a pivot at or below
+/// round-off is taken as zero with its column (its off-diagonal entries are then zero too,
+/// up to the same round-off).
+Eigen::Matrix4d semidefiniteCholesky(const Eigen::Matrix4d& g) {
+  Eigen::Matrix4d l = Eigen::Matrix4d::Zero();
+  const double tiny = 1e-13 * std::max(g.diagonal().maxCoeff(), 1e-300);
+  for (int k = 0; k < 4; ++k) {
+    const double d = g(k, k) - l.row(k).head(k).squaredNorm();
+    if (d <= tiny) continue;  // column k stays zero
+    l(k, k) = std::sqrt(d);
+    for (int i = k + 1; i < 4; ++i) l(i, k) = (g(i, k) - l.row(i).head(k).dot(l.row(k).head(k))) / l(k, k);
+  }
+  return l;
+}
+
+}  // namespace
+
+bool EndSetResidual::Evaluate(double const* const* parameters, double* residuals, double** jacobians) const {
+  const double* x = parameters[0];
+  const double c = std::cos(x[2]), s = std::sin(x[2]);
+  Eigen::Matrix4d g = Eigen::Matrix4d::Zero();  // [[H, g], [gᵀ, cost]] (header)
+  for (const End& k : ends_) {
+    const Eigen::Vector2d rd(c * k.d.x() - s * k.d.y(), s * k.d.x() + c * k.d.y());
+    const Eigen::Vector2d r = k.sqrt_info * (rd + Eigen::Vector2d(x[0], x[1]) - k.l);  // Eq. 1
+    Eigen::Matrix<double, 2, 4> jr;  // [J r]
+    jr << 1.0, 0.0, -rd.y(), 0.0, 0.0, 1.0, rd.x(), 0.0;
+    jr.leftCols<3>() = k.sqrt_info * jr.leftCols<3>();
+    jr.col(3) = r;
+    const double sq = r.squaredNorm();
+    double rho[3] = {sq, 1.0, 0.0};
+    if (loss_) loss_->Evaluate(sq, rho);
+    g.noalias() += rho[1] * jr.transpose() * jr;
+    g(3, 3) += rho[0] - rho[1] * sq;  // the cost is ρ(s), not ρ'(s)·s
+  }
+  const Eigen::Matrix4d f = semidefiniteCholesky(g).transpose();  // FᵀF = G
+  Eigen::Map<Eigen::Matrix<double, 4, 1>> r(residuals);
+  r = f.col(3);
+  if (jacobians != nullptr && jacobians[0] != nullptr) {
+    Eigen::Map<Eigen::Matrix<double, 4, 3, Eigen::RowMajor>> j(jacobians[0]);
+    j = f.leftCols<3>();
   }
   return true;
 }

@@ -54,12 +54,11 @@ bool PointToPointResidual::Evaluate(double const* const* parameters, double* res
   return true;
 }
 
-ceres::CostFunction* OdometryResidual::create(const Eigen::Vector2d& t_ij, double yaw_ij,
+OdometryResidual OdometryResidual::fromSigmas(const Eigen::Vector2d& t_ij, double yaw_ij,
                                               double sigma_t_m, double sigma_yaw_rad) {
   const double sw_t = 1.0 / sigma_t_m;                        // ω_t = 1 / σ_t²
   const double sw_r = 1.0 / (std::sqrt(2.0) * sigma_yaw_rad);  // ω_R = 1 / (2 σ_θ²)
-  return new ceres::AutoDiffCostFunction<OdometryResidual, 6, 3, 3>(
-      new OdometryResidual(t_ij, yaw_ij, sw_t, sw_r));
+  return OdometryResidual(t_ij, yaw_ij, sw_t, sw_r);
 }
 
 ceres::CostFunction* PosePriorResidual::create(const Eigen::Vector3d& mean,

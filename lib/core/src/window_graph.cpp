@@ -5,81 +5,46 @@
 #include <ceres/ceres.h>
 #include <cmath>
 #include <memory>
+#include <optional>
 
 #include "lanegeo/core/line_set_residual.hpp"
 #include "lanegeo/core/residuals.hpp"
 #include "step_clock.hpp"
+#include "window_normal_equations.hpp"
 
 namespace lanegeo::core {
 
 namespace {
 
 // `point_to_line` is the graph's setting; a marking end is point-to-point regardless.
-// `reporting`: the published covariance's factors, with GraphLandmark::reported_extra_variance_m2.
-ceres::CostFunction* landmarkCost(const GraphLandmark& lm, bool point_to_line, bool reporting = false) {
-  const Eigen::Matrix2d cov =
-      reporting ? Eigen::Matrix2d(lm.covariance + lm.reported_extra_variance_m2 * Eigen::Matrix2d::Identity())
-                : lm.covariance;
+ceres::CostFunction* landmarkCost(const GraphLandmark& lm, bool point_to_line) {
   if (point_to_line && !lm.point_to_point) {
-    const double var = lm.normal.normalized().dot(cov * lm.normal.normalized());
+    const double var = lm.normal.normalized().dot(lm.covariance * lm.normal.normalized());
     return new PointToLineResidual(lm.detection, lm.landmark, lm.normal,
                                    std::sqrt(std::max(var, 1e-8)));
   }
-  return new PointToPointResidual(lm.detection, lm.landmark, cov);
+  return new PointToPointResidual(lm.detection, lm.landmark, lm.covariance);
 }
 
-// A marking end has its own Cauchy loss in every preset (window_graph.hpp); the graph's
-// robust loss applies to the DC-SAC associations.
-ceres::LossFunction* landmarkLoss(GraphLandmark& lm, const WindowGraphConfig& c) {
-  if (lm.point_to_point) {
-    return c.end_cauchy_scale_sigma > 0.0 ? new ceres::CauchyLoss(c.end_cauchy_scale_sigma) : nullptr;
-  }
-  switch (c.robust_loss) {
-    case RobustLoss::Huber: return new ceres::HuberLoss(c.huber_delta_sigma);
-    case RobustLoss::Dcs: return new DcsLoss(c.dcs_phi);
-    case RobustLoss::GncTls:
-    case RobustLoss::ConvexRelaxation: return new WeightedLoss(&lm.gnc_weight);
-    case RobustLoss::None: break;
-  }
-  return nullptr;
-}
-
-ceres::CostFunction* absolutePrior(const Pose2& odometry, const WindowGraphConfig& c) {
+Eigen::Matrix3d absolutePriorInfo(const WindowGraphConfig& c) {
   const double ixy = 1.0 / (c.absolute_prior_sigma_xy_m * c.absolute_prior_sigma_xy_m);
   const double iyaw = 1.0 / (c.absolute_prior_sigma_yaw_rad * c.absolute_prior_sigma_yaw_rad);
-  return PosePriorResidual::create(toVector(odometry), Eigen::Vector3d(ixy, ixy, iyaw).asDiagonal());
+  return Eigen::Vector3d(ixy, ixy, iyaw).asDiagonal();
 }
 
-ceres::CostFunction* odometryCost(const Pose2& a, const Pose2& b, const WindowGraphConfig& c) {
-  const Pose2 rel = a.between(b);  // (t̂_ij, R̂_ij) of Eq. 2
+// Eq. 2 between the odometry poses a and b (their relative motion (t̂_ij, R̂_ij)).
+OdometryResidual odometryFactor(const Pose2& a, const Pose2& b, const WindowGraphConfig& c) {
+  const Pose2 rel = a.between(b);
   const double sigma_t = c.odometry_sigma_translation_m +
                          c.odometry_sigma_translation_per_m * rel.translation().norm();
-  return OdometryResidual::create(rel.translation(), rel.yaw, sigma_t, c.odometry_sigma_yaw_rad);
+  return OdometryResidual::fromSigmas(rel.translation(), rel.yaw, sigma_t, c.odometry_sigma_yaw_rad);
 }
 
-/// Gauss-Newton normal equations H = JᵀJ, b = Jᵀr of `problem` over `params` (losses
-/// applied), accumulated row by row from Ceres' sparse Jacobian: a row has at most 9
-/// non-zeros (three poses), so this is O(rows) where a dense JᵀJ is O(rows · n²).
-void normalEquations(ceres::Problem& problem, const std::vector<double*>& params, Eigen::MatrixXd& h,
-                     Eigen::VectorXd* b) {
-  ceres::Problem::EvaluateOptions eo;
-  eo.parameter_blocks = params;
-  eo.apply_loss_function = true;
-  ceres::CRSMatrix crs;
-  std::vector<double> r;
-  problem.Evaluate(eo, nullptr, b != nullptr ? &r : nullptr, nullptr, &crs);
-  h.setZero(crs.num_cols, crs.num_cols);
-  if (b != nullptr) b->setZero(crs.num_cols);
-  for (int row = 0; row < crs.num_rows; ++row) {
-    const auto k0 = static_cast<std::size_t>(crs.rows[static_cast<std::size_t>(row)]);
-    const auto k1 = static_cast<std::size_t>(crs.rows[static_cast<std::size_t>(row) + 1]);
-    for (std::size_t i = k0; i < k1; ++i) {
-      const int ci = crs.cols[i];
-      const double vi = crs.values[i];
-      for (std::size_t j = k0; j < k1; ++j) h(ci, crs.cols[j]) += vi * crs.values[j];
-      if (b != nullptr) (*b)(ci) += vi * r[static_cast<std::size_t>(row)];
-    }
-  }
+// The motion prior over three frames stamped t0 < t1 < t2, when it applies.
+std::optional<MotionPriorResidual> motionFactor(double t0, double t1, double t2, const WindowGraphConfig& c) {
+  const double dt1 = t1 - t0, dt2 = t2 - t1;
+  if (c.motion_prior_sigma_accel_mps2 <= 0.0 || dt1 <= 1e-3 || dt2 <= 1e-3) return std::nullopt;
+  return MotionPriorResidual(dt1, dt2, c.motion_prior_sigma_accel_mps2);
 }
 
 }  // namespace
@@ -131,18 +96,16 @@ void WindowGraph::addFrame(double stamp, const Pose2& odometry, const Pose2& ini
 void WindowGraph::marginalizeOldest() {
   Frame& f1 = frames_[0];
   Frame& f2 = frames_[1];
-  // The factors that touch x1 only: its prior, its landmarks, the odometry x1 -> x2.
-  Eigen::Vector3d x1 = f1.x, x2 = f2.x;
-  ceres::Problem::Options po;
-  ceres::Problem problem(po);
-  problem.AddResidualBlock(PosePriorResidual::create(prior_mean_, prior_info_), nullptr, x1.data());
-  problem.AddResidualBlock(absolutePrior(f1.odometry, config_), nullptr, x1.data());
-  addLandmarkFactors(problem, f1, x1.data(), false);
-  problem.AddResidualBlock(odometryCost(f1.odometry, f2.odometry, config_), nullptr, x1.data(),
-                           x2.data());
-  Eigen::MatrixXd h;
-  Eigen::VectorXd b;
-  normalEquations(problem, {x1.data(), x2.data()}, h, &b);
+  // The factors that touch x1 only: its prior, its landmarks, the odometry x1 -> x2 (the
+  // motion prior's factor on it is dropped, see WindowGraphConfig).
+  detail::NormalEquations ne(2, scratch_h_, &scratch_b_);
+  ne.addPosePrior(0, prior_mean_, prior_info_, f1.x);
+  ne.addPosePrior(0, toVector(f1.odometry), absolutePriorInfo(config_), f1.x);
+  detail::addLandmarks(ne, 0, f1.landmarks, config_, false, f1.x);
+  detail::addOdometry(ne, 0, odometryFactor(f1.odometry, f2.odometry, config_), f1.x, f2.x);
+  const Eigen::MatrixXd& h = scratch_h_;
+  const Eigen::VectorXd& b = scratch_b_;
+  const Eigen::Vector3d x2 = f2.x;
   const Eigen::Matrix3d h11 = h.topLeftCorner<3, 3>() + 1e-9 * Eigen::Matrix3d::Identity();
   const Eigen::Matrix3d h12 = h.topRightCorner<3, 3>();
   const Eigen::Matrix3d h22 = h.bottomRightCorner<3, 3>();
@@ -162,49 +125,68 @@ void WindowGraph::marginalizeOldest() {
   frames_.pop_front();
 }
 
-void WindowGraph::addLandmarkFactors(ceres::Problem& problem, Frame& f, double* x, bool reporting) {
+void WindowGraph::addLandmarkFactors(ceres::Problem& problem, Frame& f, double* x) {
   const bool compress = config_.compress_line_landmarks && config_.point_to_line &&
                         config_.robust_loss == RobustLoss::None;
   LineSet lines(f.x.head<2>());  // reference: the frame's estimate as the problem is built
+  auto* ends = config_.compress_line_landmarks ? new EndSetResidual(config_.end_cauchy_scale_sigma) : nullptr;
   for (GraphLandmark& lm : f.landmarks) {
-    if (compress && !lm.point_to_point && (!reporting || lm.reported_extra_variance_m2 == 0.0)) {
+    if (ends != nullptr && lm.point_to_point) {
+      ends->add(lm.detection, lm.landmark, lm.covariance);
+      continue;
+    }
+    if (compress && !lm.point_to_point) {
       const Eigen::Vector2d n = lm.normal.normalized();  // as landmarkCost weighs it
       lines.add(lm.detection, lm.landmark, n, std::sqrt(std::max(n.dot(lm.covariance * n), 1e-8)));
       continue;
     }
-    problem.AddResidualBlock(landmarkCost(lm, config_.point_to_line, reporting), landmarkLoss(lm, config_), x);
+    // The problem does not own the losses (solveOnce): they live in losses_ until it is gone.
+    problem.AddResidualBlock(landmarkCost(lm, config_.point_to_line), losses_.losses.emplace_back(lm, config_).get(), x);
   }
   if (lines.size() > 0) problem.AddResidualBlock(lines.create(), nullptr, x);
+  if (ends != nullptr && ends->size() > 0) {
+    problem.AddResidualBlock(ends, nullptr, x);
+  } else {
+    delete ends;
+  }
 }
 
-void WindowGraph::addWindowFactors(ceres::Problem& problem, bool reporting) {
+void WindowGraph::addWindowFactors(ceres::Problem& problem) {
   problem.AddResidualBlock(PosePriorResidual::create(prior_mean_, prior_info_), nullptr,
                            frames_[0].x.data());
+  const Eigen::Matrix3d abs_info = absolutePriorInfo(config_);
   for (std::size_t k = 0; k < frames_.size(); ++k) {
     double* xk = frames_[k].x.data();
-    problem.AddResidualBlock(absolutePrior(frames_[k].odometry, config_), nullptr, xk);
-    addLandmarkFactors(problem, frames_[k], xk, reporting);
+    problem.AddResidualBlock(PosePriorResidual::create(toVector(frames_[k].odometry), abs_info), nullptr, xk);
+    addLandmarkFactors(problem, frames_[k], xk);
     if (k + 1 < frames_.size())
-      problem.AddResidualBlock(odometryCost(frames_[k].odometry, frames_[k + 1].odometry, config_),
-                               nullptr, xk, frames_[k + 1].x.data());
-    if (k + 2 < frames_.size() && config_.motion_prior_sigma_accel_mps2 > 0.0) {
-      const double dt1 = frames_[k + 1].stamp - frames_[k].stamp;
-      const double dt2 = frames_[k + 2].stamp - frames_[k + 1].stamp;
-      if (dt1 > 1e-3 && dt2 > 1e-3)
-        problem.AddResidualBlock(
-            MotionPriorResidual::create(dt1, dt2, config_.motion_prior_sigma_accel_mps2), nullptr,
-            xk, frames_[k + 1].x.data(), frames_[k + 2].x.data());
-    }
+      problem.AddResidualBlock(
+          OdometryResidual::wrap(odometryFactor(frames_[k].odometry, frames_[k + 1].odometry, config_)),
+          nullptr, xk, frames_[k + 1].x.data());
+    if (k + 2 >= frames_.size()) continue;
+    if (const auto m = motionFactor(frames_[k].stamp, frames_[k + 1].stamp, frames_[k + 2].stamp, config_))
+      problem.AddResidualBlock(MotionPriorResidual::wrap(*m), nullptr, xk, frames_[k + 1].x.data(),
+                               frames_[k + 2].x.data());
   }
 }
 
 double WindowGraph::solveOnce(int* iterations, bool* usable) {
-  ceres::Problem problem;
+  std::size_t landmarks = 0;
+  for (const Frame& f : frames_) landmarks += f.landmarks.size();
+  losses_.losses.clear();
+  losses_.losses.reserve(landmarks);  // no reallocation while the problem points into it
+  ceres::Problem::Options po;
+  po.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  ceres::Problem problem(po);
   addWindowFactors(problem);
   ceres::Solver::Options options;
-  // Measured (lanegeo_bench_core, motorway-hd): SPARSE_NORMAL_CHOLESKY is no faster on
-  // these ≈ 30-parameter windows and allocates more.
-  options.linear_solver_type = ceres::DENSE_NORMAL_CHOLESKY;
+  // Measured (lanegeo_bench_core, 2026-12-17, one run alternating): with each frame's
+  // landmarks in two blocks (LineSet, EndSetResidual) the window has ≈ 20 rows per frame on
+  // 3 columns each, and SPARSE_NORMAL_CHOLESKY (Eigen's sparse Cholesky) takes 21 % fewer
+  // instructions per drive than DENSE_NORMAL_CHOLESKY, whose dense Jacobian is zeroed,
+  // scaled and multiplied over all 3N columns for every row (README, issue 13).
+  options.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
+  options.sparse_linear_algebra_library_type = ceres::EIGEN_SPARSE;
   options.max_num_iterations = std::max(1, config_.max_iterations);
   if (config_.max_solver_time_s > 0.0) options.max_solver_time_in_seconds = config_.max_solver_time_s;
   options.num_threads = 1;
@@ -237,19 +219,28 @@ GraphSolveSummary WindowGraph::solve() {
 }
 
 void WindowGraph::updateCovariance() {
-  ceres::Problem problem;
-  std::vector<double*> params;
-  for (Frame& f : frames_) {
-    problem.AddParameterBlock(f.x.data(), 3);
-    params.push_back(f.x.data());
+  // H of the window's factors at the solution (window_normal_equations.hpp) with the
+  // reporting covariances of the landmarks (GraphLandmark::reported_extra_variance_m2).
+  const auto n = static_cast<Eigen::Index>(frames_.size());
+  detail::NormalEquations ne(n, scratch_h_, nullptr);
+  ne.addPosePrior(0, prior_mean_, prior_info_, frames_[0].x);
+  const Eigen::Matrix3d abs_info = absolutePriorInfo(config_);
+  for (Eigen::Index k = 0; k < n; ++k) {
+    const Frame& f = frames_[static_cast<std::size_t>(k)];
+    ne.addPosePrior(k, toVector(f.odometry), abs_info, f.x);
+    detail::addLandmarks(ne, k, f.landmarks, config_, true, f.x);
+    if (k + 1 >= n) continue;
+    const Frame& g = frames_[static_cast<std::size_t>(k + 1)];
+    detail::addOdometry(ne, k, odometryFactor(f.odometry, g.odometry, config_), f.x, g.x);
+    if (k + 2 >= n) continue;
+    const Frame& h = frames_[static_cast<std::size_t>(k + 2)];
+    if (const auto m = motionFactor(f.stamp, g.stamp, h.stamp, config_))
+      detail::addMotionPrior(ne, k, *m, f.x, g.x, h.x);
   }
-  addWindowFactors(problem, true);
-  Eigen::MatrixXd h;
-  normalEquations(problem, params, h, nullptr);
+  Eigen::MatrixXd& h = scratch_h_;
   h.diagonal().array() += 1e-12;
   // Only the newest pose's block of H⁻¹: the last three columns of the identity.
-  const Eigen::Index n = h.rows();
-  Eigen::MatrixXd e = Eigen::MatrixXd::Zero(n, 3);
+  Eigen::MatrixXd e = Eigen::MatrixXd::Zero(3 * n, 3);
   e.bottomRows<3>().setIdentity();
   const Eigen::MatrixXd cols = h.ldlt().solve(e);
   const Eigen::Matrix3d c = cols.bottomRows<3>();

@@ -16,7 +16,7 @@ void WindowGraph::solveGnc(GraphSolveSummary& s) {
   // A stage whose weights differ by less than kGncResolveWeightChange from those of the last
   // solve keeps that solve's estimate (the solution is a smooth function of the weights; the
   // many stages where only a few weights creep would otherwise each cost a full solve).
-  // Marking ends keep weight 1 (they have their own loss, see landmarkLoss).
+  // Marking ends keep weight 1 (they have their own loss, see detail::LandmarkLoss).
   constexpr double kGncResolveWeightChange = 0.02;
   std::vector<double> solved;  // weights of the last solve, in landmark order
   for (Frame& f : frames_)

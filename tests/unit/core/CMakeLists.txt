@@ -5,3 +5,8 @@ set(core_tests random se2 polyline pseudo_entropy lane_map marking_ends dc_sac d
 foreach(t ${core_tests})
   lanegeo_add_gtest(NAME core_${t}_test SOURCES ${t}_test.cpp LIBS lanegeo_core LABELS unit)
 endforeach()
+
+# The window's normal equations are internal to lanegeo_core (lib/core/src).
+lanegeo_add_gtest(NAME core_window_normal_equations_test SOURCES window_normal_equations_test.cpp
+                  LIBS lanegeo_core LABELS unit)
+target_include_directories(core_window_normal_equations_test PRIVATE ${PROJECT_SOURCE_DIR}/lib/core/src)

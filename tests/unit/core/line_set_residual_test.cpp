@@ -1,6 +1,7 @@
 // LineSetResidual: one frame's point-to-line landmarks as one 5-row block must give the
 // cost, gradient Jᵀr and Gauss-Newton Hessian JᵀJ of one PointToLineResidual per landmark
-// (summed independently here), at poses away from where it was built.
+// (summed independently here), at poses away from where it was built. EndSetResidual: the
+// same for marking ends with their Cauchy loss, against Ceres' evaluation of one block each.
 #include "lanegeo/core/line_set_residual.hpp"
 
 #include <gtest/gtest.h>
@@ -60,6 +61,80 @@ TEST(LineSetResidual, SameCostGradientAndHessianAsOneBlockPerLandmark) {
   }
 }
 
+/// Ceres' own evaluation (cost, gradient, Gauss-Newton Hessian of the loss-corrected
+/// Jacobian) of `blocks` on the pose x, with their losses applied.
+struct Evaluated {
+  double cost = 0.0;
+  Eigen::Vector3d g = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d h = Eigen::Matrix3d::Zero();
+};
+Evaluated evaluateWithCeres(ceres::Problem& problem) {
+  Evaluated e;
+  std::vector<double> gradient;
+  ceres::CRSMatrix j;
+  problem.Evaluate(ceres::Problem::EvaluateOptions(), &e.cost, nullptr, &gradient, &j);
+  for (int row = 0; row < j.num_rows; ++row) {
+    Eigen::Vector3d jr = Eigen::Vector3d::Zero();
+    for (int k = j.rows[static_cast<std::size_t>(row)]; k < j.rows[static_cast<std::size_t>(row) + 1]; ++k)
+      jr(j.cols[static_cast<std::size_t>(k)]) = j.values[static_cast<std::size_t>(k)];
+    e.h += jr * jr.transpose();
+  }
+  e.g = Eigen::Map<const Eigen::Vector3d>(gradient.data());
+  return e;
+}
+
+TEST(EndSetResidual, SameCostGradientAndHessianAsOneCauchyBlockPerEnd) {
+  // Three ends near the pose, one 4 m off (deep in the Cauchy tail), anisotropic Σ.
+  struct End {
+    Eigen::Vector2d d, l;
+    Eigen::Matrix2d cov;
+  };
+  Eigen::Matrix2d tilted;
+  tilted << 0.04, 0.01, 0.01, 0.02;
+  const std::vector<End> ends = {{{8.0, 1.75}, {1008.1, 2001.7}, 0.01 * Eigen::Matrix2d::Identity()},
+                                 {{14.0, -1.75}, {1013.9, 1998.3}, tilted},
+                                 {{20.0, 1.75}, {1020.0, 2001.8}, 0.02 * Eigen::Matrix2d::Identity()},
+                                 {{26.0, -1.75}, {1030.0, 1998.2}, 0.01 * Eigen::Matrix2d::Identity()}};
+  for (const Eigen::Vector3d& x0 : {Eigen::Vector3d(1000.0, 2000.0, 0.0), Eigen::Vector3d(1000.3, 1999.8, 0.03),
+                                   Eigen::Vector3d(998.0, 2001.0, -0.1)}) {
+    Eigen::Vector3d xa = x0, xb = x0;
+    ceres::Problem::Options keep_loss;
+    keep_loss.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+    ceres::CauchyLoss cauchy(3.0);
+    ceres::Problem one_per_end(keep_loss), set_problem;
+    auto* set = new EndSetResidual(3.0);
+    for (const End& k : ends) {
+      one_per_end.AddResidualBlock(new PointToPointResidual(k.d, k.l, k.cov), &cauchy, xa.data());
+      set->add(k.d, k.l, k.cov);
+    }
+    set_problem.AddResidualBlock(set, nullptr, xb.data());
+    const Evaluated a = evaluateWithCeres(one_per_end), b = evaluateWithCeres(set_problem);
+    EXPECT_NEAR(b.cost, a.cost, 1e-9 * (1.0 + a.cost));
+    EXPECT_LT((b.g - a.g).norm(), 1e-8 * (1.0 + a.g.norm()));
+    EXPECT_LT((b.h - a.h).norm(), 1e-8 * (1.0 + a.h.norm()));
+    // The loss matters here: without it the cost would be larger (the far end).
+    ceres::Problem plain;
+    for (const End& k : ends) plain.AddResidualBlock(new PointToPointResidual(k.d, k.l, k.cov), nullptr, xa.data());
+    EXPECT_GT(evaluateWithCeres(plain).cost, 1.5 * a.cost);
+  }
+}
+
+TEST(EndSetResidual, OneEndGivesARankDeficientButExactFactor) {
+  // One end constrains x, y and (through the lever arm) θ only in two directions: H has
+  // rank 2, the factor must still reproduce cost, gradient and H.
+  Eigen::Vector3d xa(0.2, -0.1, 0.01), xb = xa;
+  ceres::Problem a, b;
+  const Eigen::Matrix2d cov = 0.01 * Eigen::Matrix2d::Identity();
+  a.AddResidualBlock(new PointToPointResidual({10.0, 0.0}, {10.0, 0.0}, cov), nullptr, xa.data());
+  auto* set = new EndSetResidual(0.0);  // no loss
+  set->add({10.0, 0.0}, {10.0, 0.0}, cov);
+  b.AddResidualBlock(set, nullptr, xb.data());
+  const Evaluated ea = evaluateWithCeres(a), eb = evaluateWithCeres(b);
+  EXPECT_NEAR(eb.cost, ea.cost, 1e-12 * (1.0 + ea.cost));
+  EXPECT_LT((eb.g - ea.g).norm(), 1e-9 * (1.0 + ea.g.norm()));
+  EXPECT_LT((eb.h - ea.h).norm(), 1e-9 * (1.0 + ea.h.norm()));
+}
+
 /// Noisy point-to-line landmarks on lines y = ±1.75 and a marking end, 15 frames through a
 /// 10-frame window (marginalisation included): the same poses and covariance either way.
 TEST(LineSetResidual, WindowGraphSolvesTheSameWithAndWithoutIt) {
@@ -81,12 +156,15 @@ TEST(LineSetResidual, WindowGraphSolvesTheSameWithAndWithoutIt) {
       lm.covariance = Eigen::Matrix2d::Identity() * uniformReal(rng, 0.004, 0.02);
       lms.push_back(lm);
     }
-    GraphLandmark end;  // a dash end 10 m ahead: point-to-point, Cauchy
-    end.detection = Eigen::Vector2d(10.0, 1.75);
-    end.landmark = truth.transform(end.detection);
-    end.point_to_point = true;
-    end.reported_extra_variance_m2 = 0.01;
-    lms.push_back(end);
+    for (const double ahead : {10.0, 16.0}) {  // dash ends: point-to-point, Cauchy
+      GraphLandmark end;
+      end.detection = Eigen::Vector2d(ahead, 1.75);
+      end.landmark = truth.transform(end.detection);
+      if (k % 4 == 3 && ahead > 12.0) end.landmark.x() += 2.5;  // now and then a wrong one
+      end.point_to_point = true;
+      end.reported_extra_variance_m2 = 0.01;
+      lms.push_back(end);
+    }
     a.addFrame(0.1 * k, odometry, odometry, lms);
     b.addFrame(0.1 * k, odometry, odometry, lms);
     ASSERT_TRUE(a.solve().usable);

@@ -52,7 +52,7 @@ TEST(PointToPointResidual, WhitenedByTheCovarianceAndGradient) {
 TEST(OdometryResidual, ZeroAtTheOdometryAndGradient) {
   const Pose2 a{1.0, 2.0, 0.3}, b{4.0, 3.0, 0.5};
   std::unique_ptr<ceres::CostFunction> cost(
-      OdometryResidual::create(a.between(b).translation(), a.between(b).yaw, 0.1, 0.01));
+      OdometryResidual::wrap(OdometryResidual::fromSigmas(a.between(b).translation(), a.between(b).yaw, 0.1, 0.01)));
   const double xa[3] = {a.x, a.y, a.yaw}, xb[3] = {b.x, b.y, b.yaw};
   const double* params[2] = {xa, xb};
   double r[6];
@@ -81,7 +81,7 @@ TEST(PosePriorResidual, WrapsYawAndGradient) {
 }
 
 TEST(MotionPriorResidual, ZeroAtConstantVelocityAndGradient) {
-  std::unique_ptr<ceres::CostFunction> cost(MotionPriorResidual::create(0.1, 0.1, 0.5));
+  std::unique_ptr<ceres::CostFunction> cost(MotionPriorResidual::wrap(MotionPriorResidual(0.1, 0.1, 0.5)));
   const double a[3] = {0.0, 0.0, 0.0}, b[3] = {1.0, 0.0, 0.0}, c[3] = {2.0, 0.0, 0.0};
   const double* params[3] = {a, b, c};
   double r[2];

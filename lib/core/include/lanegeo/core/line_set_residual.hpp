@@ -8,12 +8,24 @@
 // so Σ r_k² = zᵀ M z with M = Σ a_k a_kᵀ (5 × 5). With M = SᵀS, r = S z has ‖r‖² = Σ r_k²,
 // and with J = S ∂z/∂x: JᵀJ = Σ J_kᵀ J_k and Jᵀr = Σ J_kᵀ r_k. The reference t₀ (the
 // frame's first estimate) keeps z small, so M carries no large cancelling terms.
+//
+// EndSetResidual does the same for the marking ends of one frame (Eq. 1 as written, each
+// with its Cauchy loss, window_graph.hpp), which are not linear in z: at every evaluation it
+// sums their Gauss-Newton Hessian H = Σ ρ'_k J_kᵀJ_k, gradient g = Σ ρ'_k J_kᵀr_k and cost
+// c = Σ ρ(s_k) (what Ceres evaluates for one block per end: its loss correction is √ρ'
+// for a loss with ρ'' ≤ 0, as the Cauchy loss has) and returns four rows F = [J̃ r̃] with
+// FᵀF = [[H, g], [gᵀ, c]] (a Cholesky factor; the matrix is positive semi-definite since
+// ρ(s) ≥ s ρ'(s) for a concave ρ with ρ(0) = 0). Ceres' trust-region solve uses a block's
+// Jacobian only through JᵀJ, Jᵀr and its column norms, and its residuals only through the
+// cost, so the steps are those of one block per end.
 #pragma once
 
 #include <ceres/ceres.h>
 
 #include <Eigen/Core>
 #include <cstddef>
+#include <optional>
+#include <vector>
 
 namespace lanegeo::core {
 
@@ -43,6 +55,26 @@ class LineSetResidual final : public ceres::SizedCostFunction<5, 3> {
  private:
   Eigen::Matrix<double, 5, 5> s_;
   Eigen::Vector2d origin_;
+};
+
+/// The marking ends of one frame: r_k = L_k (R(θ) d_k + t - l_k), L_kᵀL_k = Σ_k⁻¹, each with
+/// a Cauchy loss of scale `cauchy_scale` (whitened units; ≤ 0: none). 4 residuals on one
+/// pose block (x, y, θ).
+class EndSetResidual final : public ceres::SizedCostFunction<4, 3> {
+ public:
+  explicit EndSetResidual(double cauchy_scale);
+  /// One end: detection d (vehicle frame), map end l and its covariance Σ (world).
+  void add(const Eigen::Vector2d& detection, const Eigen::Vector2d& landmark, const Eigen::Matrix2d& covariance);
+  std::size_t size() const { return ends_.size(); }
+  bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override;
+
+ private:
+  struct End {
+    Eigen::Vector2d d, l;
+    Eigen::Matrix2d sqrt_info;
+  };
+  std::vector<End> ends_;
+  std::optional<ceres::CauchyLoss> loss_;
 };
 
 }  // namespace lanegeo::core

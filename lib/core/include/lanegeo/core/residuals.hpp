@@ -7,6 +7,8 @@
 #include <Eigen/Core>
 #include <cmath>
 
+#include "lanegeo/core/robust_losses.hpp"
+
 namespace lanegeo::core {
 
 /// Eq. 1, point-to-line form: r = nᵀ (R_i d_ik + t_i - l_ik) / σ_ik, with n the unit normal
@@ -63,8 +65,13 @@ struct OdometryResidual {
     r[5] = T(sw_r_) * (c - T(c_));
     return true;
   }
-  static ceres::CostFunction* create(const Eigen::Vector2d& t_ij, double yaw_ij,
-                                     double sigma_t_m, double sigma_yaw_rad);
+  /// ω_t = 1 / σ_t², ω_R = 1 / (2 σ_θ²).
+  static OdometryResidual fromSigmas(const Eigen::Vector2d& t_ij, double yaw_ij, double sigma_t_m,
+                                     double sigma_yaw_rad);
+  /// The Ceres block of f (autodiff; the problem owns it).
+  static ceres::CostFunction* wrap(const OdometryResidual& f) {
+    return new ceres::AutoDiffCostFunction<OdometryResidual, 6, 3, 3>(new OdometryResidual(f));
+  }
 
  private:
   Eigen::Vector2d t_ij_;
@@ -93,9 +100,8 @@ struct MotionPriorResidual {
     r[1] = T(inv_sigma_) * (vj_y - vi_y);
     return true;
   }
-  static ceres::CostFunction* create(double dt_ij, double dt_jk, double sigma_accel) {
-    return new ceres::AutoDiffCostFunction<MotionPriorResidual, 2, 3, 3, 3>(
-        new MotionPriorResidual(dt_ij, dt_jk, sigma_accel));
+  static ceres::CostFunction* wrap(const MotionPriorResidual& f) {
+    return new ceres::AutoDiffCostFunction<MotionPriorResidual, 2, 3, 3, 3>(new MotionPriorResidual(f));
   }
 
  private:
@@ -125,32 +131,6 @@ struct PosePriorResidual {
  private:
   Eigen::Vector3d mean_;
   Eigen::Matrix3d sqrt_info_;
-};
-
-/// Dynamic covariance scaling (Agarwal et al. 2013) as a Ceres loss on s = ‖r‖²:
-/// the residual is scaled by min(1, 2Φ / (Φ + s)); the M-estimator whose IRLS weight ρ'(s)
-/// equals that scale squared is ρ(s) = s for s ≤ Φ, 3Φ - 4Φ² / (Φ + s) above.
-class DcsLoss final : public ceres::LossFunction {
- public:
-  explicit DcsLoss(double phi) : phi_(phi) {}
-  void Evaluate(double s, double rho[3]) const override;
-
- private:
-  double phi_;
-};
-
-/// ρ(s) = w s with a weight the caller changes between solves (GNC-TLS outer loop).
-class WeightedLoss final : public ceres::LossFunction {
- public:
-  explicit WeightedLoss(const double* weight) : weight_(weight) {}
-  void Evaluate(double s, double rho[3]) const override {
-    rho[0] = *weight_ * s;
-    rho[1] = *weight_;
-    rho[2] = 0.0;
-  }
-
- private:
-  const double* weight_;
 };
 
 }  // namespace lanegeo::core

@@ -22,8 +22,10 @@
 #include <cstdint>
 #include <deque>
 #include <memory>
+#include <optional>
 #include <vector>
 
+#include "lanegeo/core/robust_losses.hpp"
 #include "lanegeo/core/se2.hpp"
 #include "lanegeo/core/window_inliers.hpp"
 
@@ -112,6 +114,34 @@ struct GraphSolveSummary {
   double covariance_ms = 0.0;  // wall time of the newest pose's covariance (ms)
 };
 
+namespace detail {
+/// The robust loss of a landmark in every preset (the header's "Robust losses") as a value:
+/// the window's Ceres problem borrows it, the normal equations of the covariance and of the
+/// marginalisation evaluate it (window_normal_equations.hpp). No allocation.
+class LandmarkLoss {
+ public:
+  LandmarkLoss(const GraphLandmark& lm, const WindowGraphConfig& config);
+  /// nullptr when the landmark has no loss.
+  ceres::LossFunction* get();
+  const ceres::LossFunction* get() const { return const_cast<LandmarkLoss*>(this)->get(); }
+
+ private:
+  std::optional<ceres::CauchyLoss> cauchy_;  // at most one of these is set
+  std::optional<ceres::HuberLoss> huber_;
+  std::optional<DcsLoss> dcs_;
+  std::optional<WeightedLoss> weighted_;
+};
+
+/// The losses a solve's problem borrows, one per landmark block: capacity kept between
+/// solves (no allocation in steady state); a copy of the graph starts with none.
+struct LossScratch {
+  LossScratch() = default;
+  LossScratch(const LossScratch&) {}
+  LossScratch& operator=(const LossScratch&) { return *this; }
+  std::vector<LandmarkLoss> losses;
+};
+}  // namespace detail
+
 /// Squared whitened residual of one landmark at pose x (x, y, θ), no loss applied: the
 /// maths of PointToLineResidual / PointToPointResidual (Eq. 1), evaluated directly.
 double landmarkResidualSq(const GraphLandmark& lm, bool point_to_line, const Eigen::Vector3d& x);
@@ -158,8 +188,8 @@ class WindowGraph {
   double solveOnce(int* iterations, bool* usable);
   void solveGnc(GraphSolveSummary& summary);
   void solveSelected(GraphSolveSummary& summary);
-  void addWindowFactors(ceres::Problem& problem, bool reporting = false);
-  void addLandmarkFactors(ceres::Problem& problem, Frame& frame, double* x, bool reporting);
+  void addWindowFactors(ceres::Problem& problem);
+  void addLandmarkFactors(ceres::Problem& problem, Frame& frame, double* x);
   void updateCovariance();
 
   WindowGraphConfig config_;
@@ -168,6 +198,12 @@ class WindowGraph {
   Eigen::Matrix3d prior_info_ = Eigen::Matrix3d::Identity();
   Eigen::Matrix3d newest_covariance_ = Eigen::Matrix3d::Identity();
   std::shared_ptr<WindowInlierSelector> selector_;
+  // Per-solve buffers, kept to spare their allocations: the losses the solve's problem
+  // borrows (reserved before the problem is built: the problem points into it), and H, b
+  // of the covariance and the marginalisation.
+  detail::LossScratch losses_;
+  Eigen::MatrixXd scratch_h_;
+  Eigen::VectorXd scratch_b_;
 };
 
 }  // namespace lanegeo::core

@@ -1,0 +1,55 @@
+// Gauss-Newton normal equations of the window's factors, accumulated directly from each
+// factor's residual and Jacobian at the current estimate, without building a Ceres problem:
+// the published covariance (the newest pose's block of H⁻¹) and the marginalisation of the
+// frame that leaves the window (WindowGraph::updateCovariance, marginalizeOldest). The
+// residuals are those of residuals.hpp (Eqs. 1-2 and ours), the robust losses applied as
+// Ceres applies them when it evaluates a problem (Triggs' correction: the whitened residual
+// r and Jacobian J of a block with s = ‖r‖² become √ρ'·r / (1 - α) and √ρ'·(I - α r rᵀ / s)·J
+// with α = 1 - √(1 + 2 s ρ'' / ρ'), and plainly √ρ'·r, √ρ'·J where ρ'' ≤ 0), so H and b are
+// those of Problem::Evaluate up to rounding. Internal to lib/core.
+#pragma once
+
+#include <ceres/ceres.h>
+
+#include <Eigen/Core>
+#include <array>
+#include <vector>
+
+#include "lanegeo/core/residuals.hpp"
+#include "lanegeo/core/window_graph.hpp"
+
+namespace lanegeo::core::detail {
+
+/// H = J̃ᵀJ̃ and b = J̃ᵀr̃ over the pose blocks 0..n-1 (3 columns each), in the caller's
+/// buffers (kept between uses: no allocation while n stays the same).
+class NormalEquations {
+ public:
+  /// Zeroes h (3n × 3n) and, when `b` is given, b (3n).
+  NormalEquations(Eigen::Index blocks, Eigen::MatrixXd& h, Eigen::VectorXd* b);
+
+  /// A block of R whitened residuals over the pose blocks `blocks` (Jacobian R × 3·NB),
+  /// with `loss` (nullptr: none) applied.
+  template <int R, int NB>
+  void add(const Eigen::Matrix<double, R, 1>& r, const Eigen::Matrix<double, R, 3 * NB>& j,
+           const std::array<Eigen::Index, NB>& blocks, const ceres::LossFunction* loss);
+  /// A Gaussian prior on one pose: r = L e, e = x - mean with the yaw wrapped, LᵀL = info.
+  void addPosePrior(Eigen::Index block, const Eigen::Vector3d& mean, const Eigen::Matrix3d& info,
+                    const Eigen::Vector3d& x);
+
+ private:
+  Eigen::MatrixXd& h_;
+  Eigen::VectorXd* b_;
+};
+
+/// Eq. 1 of a frame's landmarks in pose block `block` at x, each with its loss;
+/// `reporting`: their covariances with reported_extra_variance_m2 (the published covariance).
+void addLandmarks(NormalEquations& ne, Eigen::Index block, const std::vector<GraphLandmark>& landmarks,
+                  const WindowGraphConfig& config, bool reporting, const Eigen::Vector3d& x);
+/// Eq. 2 between pose blocks i and i + 1.
+void addOdometry(NormalEquations& ne, Eigen::Index i, const OdometryResidual& f,
+                 const Eigen::Vector3d& xi, const Eigen::Vector3d& xj);
+/// The motion prior over pose blocks i, i + 1, i + 2.
+void addMotionPrior(NormalEquations& ne, Eigen::Index i, const MotionPriorResidual& f,
+                    const Eigen::Vector3d& xi, const Eigen::Vector3d& xj, const Eigen::Vector3d& xk);
+
+}  // namespace lanegeo::core::detail

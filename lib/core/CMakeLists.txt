@@ -24,6 +24,7 @@ add_library(lanegeo_core
   src/residuals.cpp
   src/search_area.cpp
   src/window_graph.cpp
+  src/window_graph_problem.cpp
   src/window_graph_robust.cpp
   src/window_normal_equations.cpp)
 target_include_directories(lanegeo_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

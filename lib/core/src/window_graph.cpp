@@ -7,47 +7,13 @@
 #include <memory>
 #include <optional>
 
-#include "lanegeo/core/line_set_residual.hpp"
 #include "lanegeo/core/residuals.hpp"
 #include "step_clock.hpp"
+#include "window_factors.hpp"
 #include "window_normal_equations.hpp"
 
 namespace lanegeo::core {
 
-namespace {
-
-// `point_to_line` is the graph's setting; a marking end is point-to-point regardless.
-ceres::CostFunction* landmarkCost(const GraphLandmark& lm, bool point_to_line) {
-  if (point_to_line && !lm.point_to_point) {
-    const double var = lm.normal.normalized().dot(lm.covariance * lm.normal.normalized());
-    return new PointToLineResidual(lm.detection, lm.landmark, lm.normal,
-                                   std::sqrt(std::max(var, 1e-8)));
-  }
-  return new PointToPointResidual(lm.detection, lm.landmark, lm.covariance);
-}
-
-Eigen::Matrix3d absolutePriorInfo(const WindowGraphConfig& c) {
-  const double ixy = 1.0 / (c.absolute_prior_sigma_xy_m * c.absolute_prior_sigma_xy_m);
-  const double iyaw = 1.0 / (c.absolute_prior_sigma_yaw_rad * c.absolute_prior_sigma_yaw_rad);
-  return Eigen::Vector3d(ixy, ixy, iyaw).asDiagonal();
-}
-
-// Eq. 2 between the odometry poses a and b (their relative motion (t̂_ij, R̂_ij)).
-OdometryResidual odometryFactor(const Pose2& a, const Pose2& b, const WindowGraphConfig& c) {
-  const Pose2 rel = a.between(b);
-  const double sigma_t = c.odometry_sigma_translation_m +
-                         c.odometry_sigma_translation_per_m * rel.translation().norm();
-  return OdometryResidual::fromSigmas(rel.translation(), rel.yaw, sigma_t, c.odometry_sigma_yaw_rad);
-}
-
-// The motion prior over three frames stamped t0 < t1 < t2, when it applies.
-std::optional<MotionPriorResidual> motionFactor(double t0, double t1, double t2, const WindowGraphConfig& c) {
-  const double dt1 = t1 - t0, dt2 = t2 - t1;
-  if (c.motion_prior_sigma_accel_mps2 <= 0.0 || dt1 <= 1e-3 || dt2 <= 1e-3) return std::nullopt;
-  return MotionPriorResidual(dt1, dt2, c.motion_prior_sigma_accel_mps2);
-}
-
-}  // namespace
 
 double landmarkResidualSq(const GraphLandmark& lm, bool point_to_line, const Eigen::Vector3d& x) {
   const double c = std::cos(x[2]), s = std::sin(x[2]);
@@ -100,9 +66,9 @@ void WindowGraph::marginalizeOldest() {
   // motion prior's factor on it is dropped, see WindowGraphConfig).
   detail::NormalEquations ne(2, scratch_h_, &scratch_b_);
   ne.addPosePrior(0, prior_mean_, prior_info_, f1.x);
-  ne.addPosePrior(0, toVector(f1.odometry), absolutePriorInfo(config_), f1.x);
+  ne.addPosePrior(0, toVector(f1.odometry), detail::absolutePriorInfo(config_), f1.x);
   detail::addLandmarks(ne, 0, f1.landmarks, config_, false, f1.x);
-  detail::addOdometry(ne, 0, odometryFactor(f1.odometry, f2.odometry, config_), f1.x, f2.x);
+  detail::addOdometry(ne, 0, detail::odometryFactor(f1.odometry, f2.odometry, config_), f1.x, f2.x);
   const Eigen::MatrixXd& h = scratch_h_;
   const Eigen::VectorXd& b = scratch_b_;
   const Eigen::Vector3d x2 = f2.x;
@@ -123,80 +89,6 @@ void WindowGraph::marginalizeOldest() {
     prior_mean_ = x2;
   }
   frames_.pop_front();
-}
-
-void WindowGraph::addLandmarkFactors(ceres::Problem& problem, Frame& f, double* x) {
-  const bool compress = config_.compress_line_landmarks && config_.point_to_line &&
-                        config_.robust_loss == RobustLoss::None;
-  LineSet lines(f.x.head<2>());  // reference: the frame's estimate as the problem is built
-  auto* ends = config_.compress_line_landmarks ? new EndSetResidual(config_.end_cauchy_scale_sigma) : nullptr;
-  for (GraphLandmark& lm : f.landmarks) {
-    if (ends != nullptr && lm.point_to_point) {
-      ends->add(lm.detection, lm.landmark, lm.covariance);
-      continue;
-    }
-    if (compress && !lm.point_to_point) {
-      const Eigen::Vector2d n = lm.normal.normalized();  // as landmarkCost weighs it
-      lines.add(lm.detection, lm.landmark, n, std::sqrt(std::max(n.dot(lm.covariance * n), 1e-8)));
-      continue;
-    }
-    // The problem does not own the losses (solveOnce): they live in losses_ until it is gone.
-    problem.AddResidualBlock(landmarkCost(lm, config_.point_to_line), losses_.losses.emplace_back(lm, config_).get(), x);
-  }
-  if (lines.size() > 0) problem.AddResidualBlock(lines.create(), nullptr, x);
-  if (ends != nullptr && ends->size() > 0) {
-    problem.AddResidualBlock(ends, nullptr, x);
-  } else {
-    delete ends;
-  }
-}
-
-void WindowGraph::addWindowFactors(ceres::Problem& problem) {
-  problem.AddResidualBlock(PosePriorResidual::create(prior_mean_, prior_info_), nullptr,
-                           frames_[0].x.data());
-  const Eigen::Matrix3d abs_info = absolutePriorInfo(config_);
-  for (std::size_t k = 0; k < frames_.size(); ++k) {
-    double* xk = frames_[k].x.data();
-    problem.AddResidualBlock(PosePriorResidual::create(toVector(frames_[k].odometry), abs_info), nullptr, xk);
-    addLandmarkFactors(problem, frames_[k], xk);
-    if (k + 1 < frames_.size())
-      problem.AddResidualBlock(
-          OdometryResidual::wrap(odometryFactor(frames_[k].odometry, frames_[k + 1].odometry, config_)),
-          nullptr, xk, frames_[k + 1].x.data());
-    if (k + 2 >= frames_.size()) continue;
-    if (const auto m = motionFactor(frames_[k].stamp, frames_[k + 1].stamp, frames_[k + 2].stamp, config_))
-      problem.AddResidualBlock(MotionPriorResidual::wrap(*m), nullptr, xk, frames_[k + 1].x.data(),
-                               frames_[k + 2].x.data());
-  }
-}
-
-double WindowGraph::solveOnce(int* iterations, bool* usable) {
-  std::size_t landmarks = 0;
-  for (const Frame& f : frames_) landmarks += f.landmarks.size();
-  losses_.losses.clear();
-  losses_.losses.reserve(landmarks);  // no reallocation while the problem points into it
-  ceres::Problem::Options po;
-  po.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
-  ceres::Problem problem(po);
-  addWindowFactors(problem);
-  ceres::Solver::Options options;
-  // Measured (lanegeo_bench_core, 2026-12-17, one run alternating): with each frame's
-  // landmarks in two blocks (LineSet, EndSetResidual) the window has ≈ 20 rows per frame on
-  // 3 columns each, and SPARSE_NORMAL_CHOLESKY (Eigen's sparse Cholesky) takes 21 % fewer
-  // instructions per drive than DENSE_NORMAL_CHOLESKY, whose dense Jacobian is zeroed,
-  // scaled and multiplied over all 3N columns for every row (README, issue 13).
-  options.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
-  options.sparse_linear_algebra_library_type = ceres::EIGEN_SPARSE;
-  options.max_num_iterations = std::max(1, config_.max_iterations);
-  if (config_.max_solver_time_s > 0.0) options.max_solver_time_in_seconds = config_.max_solver_time_s;
-  options.num_threads = 1;
-  options.logging_type = ceres::SILENT;
-  options.minimizer_progress_to_stdout = false;
-  ceres::Solver::Summary summary;
-  ceres::Solve(options, &problem, &summary);
-  *iterations += static_cast<int>(summary.iterations.size());
-  *usable = summary.IsSolutionUsable();
-  return summary.final_cost;
 }
 
 GraphSolveSummary WindowGraph::solve() {
@@ -224,17 +116,17 @@ void WindowGraph::updateCovariance() {
   const auto n = static_cast<Eigen::Index>(frames_.size());
   detail::NormalEquations ne(n, scratch_h_, nullptr);
   ne.addPosePrior(0, prior_mean_, prior_info_, frames_[0].x);
-  const Eigen::Matrix3d abs_info = absolutePriorInfo(config_);
+  const Eigen::Matrix3d abs_info = detail::absolutePriorInfo(config_);
   for (Eigen::Index k = 0; k < n; ++k) {
     const Frame& f = frames_[static_cast<std::size_t>(k)];
     ne.addPosePrior(k, toVector(f.odometry), abs_info, f.x);
     detail::addLandmarks(ne, k, f.landmarks, config_, true, f.x);
     if (k + 1 >= n) continue;
     const Frame& g = frames_[static_cast<std::size_t>(k + 1)];
-    detail::addOdometry(ne, k, odometryFactor(f.odometry, g.odometry, config_), f.x, g.x);
+    detail::addOdometry(ne, k, detail::odometryFactor(f.odometry, g.odometry, config_), f.x, g.x);
     if (k + 2 >= n) continue;
     const Frame& h = frames_[static_cast<std::size_t>(k + 2)];
-    if (const auto m = motionFactor(f.stamp, g.stamp, h.stamp, config_))
+    if (const auto m = detail::motionFactor(f.stamp, g.stamp, h.stamp, config_))
       detail::addMotionPrior(ne, k, *m, f.x, g.x, h.x);
   }
   Eigen::MatrixXd& h = scratch_h_;
@@ -261,6 +153,9 @@ void WindowGraph::applyCorrection(const Pose2& correction) {
     const Pose2 moved = correction.compose(fromVector(f.x));
     f.x = Eigen::Vector3d(moved.x, moved.y, f.x.z() + correction.yaw);
     f.landmarks.clear();
+    f.blocks.lines.reset();  // the blocks of the landmarks go with them
+    f.blocks.ends.reset();
+    f.blocks.single.clear();
   }
   // The prior is re-anchored at the oldest pose as moved, not moved with it: its mean is
   // where the prior was, which is not where the track was. On a young window the prior is

@@ -30,6 +30,7 @@
 #include "lanegeo/core/window_inliers.hpp"
 
 namespace ceres {
+class CostFunction;
 class Problem;
 }
 
@@ -178,18 +179,29 @@ class WindowGraph {
   void setInlierSelector(std::shared_ptr<WindowInlierSelector> selector) { selector_ = std::move(selector); }
 
  private:
+  // A frame's Ceres blocks that stay as they are while it is in the window, built at its
+  // first solve (window_graph_problem.cpp) and shared by copies of the graph (immutable):
+  // its absolute prior, its landmarks (the compressed sets, and one block per landmark the
+  // sets do not take, in landmark order), the odometry from the frame before and the
+  // motion prior over the two frames before and this one.
+  struct Blocks {
+    bool built = false;
+    std::shared_ptr<ceres::CostFunction> absolute, lines, ends, odometry_in, motion_in;
+    std::vector<std::shared_ptr<ceres::CostFunction>> single;
+  };
   struct Frame {
     double stamp = 0.0;
     Pose2 odometry;
     Eigen::Vector3d x = Eigen::Vector3d::Zero();  // estimate (x, y, θ), θ unwrapped
     std::vector<GraphLandmark> landmarks;
+    Blocks blocks;
   };
+  void buildBlocks(std::size_t k);
   void marginalizeOldest();
   double solveOnce(int* iterations, bool* usable);
   void solveGnc(GraphSolveSummary& summary);
   void solveSelected(GraphSolveSummary& summary);
   void addWindowFactors(ceres::Problem& problem);
-  void addLandmarkFactors(ceres::Problem& problem, Frame& frame, double* x);
   void updateCovariance();
 
   WindowGraphConfig config_;
@@ -202,6 +214,7 @@ class WindowGraph {
   // borrows (reserved before the problem is built: the problem points into it), and H, b
   // of the covariance and the marginalisation.
   detail::LossScratch losses_;
+  std::shared_ptr<ceres::CostFunction> gauge_;  // the prior on the oldest pose, per solve
   Eigen::MatrixXd scratch_h_;
   Eigen::VectorXd scratch_b_;
 };

@@ -1,0 +1,37 @@
+// The window graph's factors between frames and on one frame, as functors (residuals.hpp):
+// shared by the solve's Ceres problem (window_graph_problem.cpp) and the normal equations of
+// the covariance and the marginalisation (window_graph.cpp). Internal to lib/core.
+#pragma once
+
+#include <Eigen/Core>
+#include <optional>
+
+#include "lanegeo/core/residuals.hpp"
+#include "lanegeo/core/se2.hpp"
+#include "lanegeo/core/window_graph.hpp"
+
+namespace lanegeo::core::detail {
+
+/// Information of every frame's weak absolute prior at its odometry pose.
+inline Eigen::Matrix3d absolutePriorInfo(const WindowGraphConfig& c) {
+  const double ixy = 1.0 / (c.absolute_prior_sigma_xy_m * c.absolute_prior_sigma_xy_m);
+  const double iyaw = 1.0 / (c.absolute_prior_sigma_yaw_rad * c.absolute_prior_sigma_yaw_rad);
+  return Eigen::Vector3d(ixy, ixy, iyaw).asDiagonal();
+}
+
+/// Eq. 2 between the odometry poses a and b (their relative motion (t̂_ij, R̂_ij)).
+inline OdometryResidual odometryFactor(const Pose2& a, const Pose2& b, const WindowGraphConfig& c) {
+  const Pose2 rel = a.between(b);
+  const double sigma_t = c.odometry_sigma_translation_m +
+                         c.odometry_sigma_translation_per_m * rel.translation().norm();
+  return OdometryResidual::fromSigmas(rel.translation(), rel.yaw, sigma_t, c.odometry_sigma_yaw_rad);
+}
+
+/// The motion prior over three frames stamped t0 < t1 < t2, when it applies.
+inline std::optional<MotionPriorResidual> motionFactor(double t0, double t1, double t2, const WindowGraphConfig& c) {
+  const double dt1 = t1 - t0, dt2 = t2 - t1;
+  if (c.motion_prior_sigma_accel_mps2 <= 0.0 || dt1 <= 1e-3 || dt2 <= 1e-3) return std::nullopt;
+  return MotionPriorResidual(dt1, dt2, c.motion_prior_sigma_accel_mps2);
+}
+
+}  // namespace lanegeo::core::detail

@@ -69,12 +69,13 @@ fdds::DataReaderQos readerQos(Reliability reliability, int depth) {
   return interfaceQos(fdds::DataReaderQos(fdds::DATAREADER_QOS_DEFAULT), reliability, depth);
 }
 
-fdds::DataWriterQos writerQos(Reliability reliability, int depth) {
+fdds::DataWriterQos writerQos(Reliability reliability, int depth, PublishMode mode) {
   fdds::DataWriterQos q =
       interfaceQos(fdds::DataWriterQos(fdds::DATAWRITER_QOS_DEFAULT), reliability, depth);
   // Large samples (thousands of points) are fragmented; asynchronous publication keeps
-  // write() from blocking the caller on the socket, as rmw_fastrtps does.
-  q.publish_mode().kind = fdds::ASYNCHRONOUS_PUBLISH_MODE;
+  // write() from blocking the caller on the socket (topics.hpp, PublishMode).
+  q.publish_mode().kind = mode == PublishMode::Synchronous ? fdds::SYNCHRONOUS_PUBLISH_MODE
+                                                           : fdds::ASYNCHRONOUS_PUBLISH_MODE;
   return q;
 }
 

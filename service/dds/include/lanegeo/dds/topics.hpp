@@ -57,8 +57,14 @@ enum class Reliability { BestEffort, Reliable };
 /// QoS of a reader: reliability, KEEP_LAST depth, VOLATILE, with the realloc memory
 /// policy rmw_fastrtps uses (samples of unbounded sequences of any size).
 eprosima::fastdds::dds::DataReaderQos readerQos(Reliability reliability, int depth);
+/// How a writer sends: Synchronous in the writing thread (no hand-over to Fast DDS's
+/// asynchronous thread: lower latency, rmw_fastrtps' default since ROS 2 Humble), for
+/// samples of a bounded, small size; Asynchronous for samples that may be large (write()
+/// does not wait on the socket).
+enum class PublishMode { Synchronous, Asynchronous };
 /// The same for a writer.
-eprosima::fastdds::dds::DataWriterQos writerQos(Reliability reliability, int depth);
+eprosima::fastdds::dds::DataWriterQos writerQos(Reliability reliability, int depth,
+                                                 PublishMode mode = PublishMode::Asynchronous);
 
 // The service side of the table above.
 inline eprosima::fastdds::dds::DataReaderQos odometryReaderQos(Reliability r = Reliability::BestEffort) {
@@ -67,10 +73,18 @@ inline eprosima::fastdds::dds::DataReaderQos odometryReaderQos(Reliability r = R
 inline eprosima::fastdds::dds::DataReaderQos laneMarkingsReaderQos(Reliability r = Reliability::BestEffort) {
   return readerQos(r, 5);
 }
-inline eprosima::fastdds::dds::DataWriterQos poseWriterQos() { return writerQos(Reliability::Reliable, 10); }
-inline eprosima::fastdds::dds::DataWriterQos statusWriterQos() { return writerQos(Reliability::BestEffort, 5); }
+// The pose, its status and tf are small (a pose with its covariance, a few strings):
+// sent synchronously, from the worker that computed them.
+inline eprosima::fastdds::dds::DataWriterQos poseWriterQos() {
+  return writerQos(Reliability::Reliable, 10, PublishMode::Synchronous);
+}
+inline eprosima::fastdds::dds::DataWriterQos statusWriterQos() {
+  return writerQos(Reliability::BestEffort, 5, PublishMode::Synchronous);
+}
 inline eprosima::fastdds::dds::DataWriterQos diagnosticsWriterQos() { return writerQos(Reliability::Reliable, 10); }
-inline eprosima::fastdds::dds::DataWriterQos tfWriterQos() { return writerQos(Reliability::Reliable, 100); }
+inline eprosima::fastdds::dds::DataWriterQos tfWriterQos() {
+  return writerQos(Reliability::Reliable, 100, PublishMode::Synchronous);
+}
 inline eprosima::fastdds::dds::DataReaderQos tfReaderQos() { return readerQos(Reliability::Reliable, 100); }
 inline eprosima::fastdds::dds::DataWriterQos markersWriterQos() { return writerQos(Reliability::Reliable, 5); }
 inline eprosima::fastdds::dds::DataReaderQos markersReaderQos() { return readerQos(Reliability::Reliable, 5); }

@@ -95,9 +95,13 @@ class Recorder : public fdds::DataReaderListener {
   void on_data_available(fdds::DataReader* reader) override {
     nav_msgs::msg::Odometry m;
     fdds::SampleInfo info;
-    std::lock_guard<std::mutex> lock(mutex);
+    // Taken outside `mutex`: Fast DDS calls this with the reader's mutex held (reader, then
+    // `mutex`), and take_next_sample locks the reader again: under `mutex` that is the
+    // reverse order (TSan: lock-order-inversion).
     while (reader->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK) {
-      if (info.valid_data) received.push_back(static_cast<int>(m.pose().pose().position().x()));
+      if (!info.valid_data) continue;
+      std::lock_guard<std::mutex> lock(mutex);
+      received.push_back(static_cast<int>(m.pose().pose().position().x()));
     }
   }
   void on_sample_lost(fdds::DataReader*, const fdds::SampleLostStatus& s) override {

@@ -20,8 +20,11 @@ lanegeo_add_gtest(NAME test_service_load_map SOURCES test_service_load_map.cpp
 # 1 000 stale frames, clock jumps of +-1 h (one fixture, input_samples_fixture.hpp).
 # KilledAndRestartedMidDriveTracksAgainWithin5sOfDrive drives at 10 Hz and wants 75 of 81
 # poses before the kill and TRACKING within 5 s of drive after it (label realtime).
+# ClockJumpsOfAnHourForwardAndBackTrackAgainWithin5s wants each of its first 60 frames' pose
+# within 3 s of wall time (label realtime: under TSan at load 4, 59 of 60 in one of 3 runs).
 set(test_service_bad_samples_realtime "")
-set(test_service_timing_faults_realtime TimingFaults.KilledAndRestartedMidDriveTracksAgainWithin5sOfDrive)
+set(test_service_timing_faults_realtime TimingFaults.KilledAndRestartedMidDriveTracksAgainWithin5sOfDrive
+    TimingFaults.ClockJumpsOfAnHourForwardAndBackTrackAgainWithin5s)
 foreach(t test_service_bad_samples test_service_timing_faults)
   lanegeo_add_gtest(NAME ${t} SOURCES ${t}.cpp
                             ${PROJECT_SOURCE_DIR}/clients/src/dds_client.cpp

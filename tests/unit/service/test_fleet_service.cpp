@@ -152,8 +152,10 @@ TEST(FleetService, ServesEachVehicleAsTheLocalizerAloneAndRetiresTheSilent) {
     EXPECT_EQ(fleet.vehicleStats(ns)->frames_processed, kFrames + 1);
     EXPECT_EQ(fleet.vehicleStats(ns)->droppedTotal(), 0U);
   }
-  // Silent from now on: both retired after idle_timeout_s, their entities deleted.
-  ASSERT_TRUE(eventually([&] { return fleet.vehicles().empty(); }));
+  // Silent from now on: both retired after idle_timeout_s, their entities deleted. The
+  // housekeeping thread counts a retirement after the vehicle has left vehicles(): wait for
+  // both counts too (under TSan the test saw the list empty and 1 retirement counted).
+  ASSERT_TRUE(eventually([&] { return fleet.vehicles().empty() && fleet.counters().vehicles_retired >= 2; }));
   EXPECT_EQ(edge->deleted, 2);
   EXPECT_EQ(fleet.counters().vehicles_retired, 2U);
   fleet.stop();

@@ -89,8 +89,8 @@ san-configure: deps
 # regressions take too long under ASan for CI) and `realtime` (tests whose pass depends on
 # real-time throughput, which an instrumented build does not have; they stay in make test;
 # README.md, "Fuzzing and sanitizers").
-# ASAN_TARGETS / ASAN_TESTS narrow it (empty: every target, every test): .ci/run builds
-# and runs the service's fault-injection tests only (ASAN_CI_*), which fit the CI budget.
+# ASAN_TARGETS / ASAN_TESTS narrow it (empty: every target, every test): make test-asan-ci
+# builds and runs the service's fault-injection tests only (ASAN_CI_*).
 SAN_LABELS_EXCLUDE = targets|slow|realtime
 ASAN_LABELS_EXCLUDE ?= $(SAN_LABELS_EXCLUDE)
 ASAN_TARGETS ?=
@@ -103,7 +103,9 @@ test-asan: san-configure
 	cd $(SAN_DIR) && $(SANITIZER_ENV) ctest --output-on-failure -LE '$(ASAN_LABELS_EXCLUDE)' \
 	  $(if $(strip $(ASAN_TESTS)),-R '$(ASAN_TESTS)')
 
-# CI's part of make test-asan (.ci/run): about 10 min after make fuzz-smoke.
+# The service's fault-injection tests under ASan, meant for .ci/run after make fuzz-smoke; not
+# in it: the one whole CI run with it (2026-12-17, load ~4) failed in it after 30 min, 2 tests
+# of test_service_timing_faults short of their poses within 3 s of wall time each.
 test-asan-ci:
 	$(MAKE) test-asan $(ASAN_CI_ARGS)
 
@@ -111,8 +113,10 @@ test-asan-ci:
 # build, on what runs threads: the service (its DDS listeners, worker and fleet scheduler),
 # the DDS tests and the service's unit tests (TSAN_TESTS; the `realtime` ones left out as in
 # test-asan). Fast DDS is not instrumented: tests/sanitizers/tsan.supp suppresses reports
-# whose frames are inside its libraries only, never ours. Written 2026-12-17, not run yet
-# (its build did not fit the session; README.md, "Fuzzing and sanitizers").
+# whose lock or access sites are inside its libraries only, never ours; every executable also
+# links tests/sanitizers/tsan_clocklock.c (cmake/LanegeoSanitizers.cmake). Run 2026-12-17:
+# 31 CTest entries pass, no report left; cold build 31 min at load 3, tests 6 min
+# (README.md, "Fuzzing and sanitizers").
 TSAN_DIR ?= build-tsan
 TSAN_TESTS ?= test_dds_type_names test_dds_convert test_dds_topics test_dds_fleet_convert \
 	test_dds_ros_names test_dds_type_support test_service_odometry_buffer test_service_frame_queue \

@@ -129,12 +129,14 @@ TEST(FleetJoin, AThirdShardBehindADiscoveryServerTakesOnlyItsShare) {
   ASSERT_GT(moving.size(), 0U);  // the hash gives shard-c some of these eight names
 
   // The test's own readers of every vehicle's poses (a CLIENT: it uses these topics itself).
+  // The listeners are declared first so that they outlive the participant and its readers
+  // (before, they went first while a reader could still call one: a TSan data race).
+  std::map<std::string, std::unique_ptr<PoseWriters>> writers;
   dds::ParticipantOptions o;
   o.profile_file = client;
   o.domain_id = domain;
   o.name = "lanegeo_test_pose_writers";
   dds::Participant observer(o);
-  std::map<std::string, std::unique_ptr<PoseWriters>> writers;
   for (int k = 1; k <= kVehicles; ++k) {
     const std::string ns = "/car" + std::to_string(k);
     writers[ns] = std::make_unique<PoseWriters>();

@@ -1,14 +1,18 @@
 // The type support every participant registers (lanegeo/dds/type_support.hpp): a payload
 // the generated code throws on is refused instead, so a malformed sample on the domain is
-// dropped and does not end the process. Reproducers from tests/fuzz (fuzz_cdr_*).
+// dropped and does not end the process. Reproducers from tests/fuzz (fuzz_cdr_*). And a
+// keyed type's getKey from several threads at once gives each sample its own key.
 #include <gtest/gtest.h>
 
 #include <cstdint>
 #include <cstring>
+#include <string>
+#include <thread>
 #include <vector>
 
 #include "lanegeo/dds/convert.hpp"
 #include "lanegeo/dds/type_support.hpp"
+#include "lanegeo_fleet/msg/VehicleStatePubSubTypes.h"
 #include "lanegeo_msgs/msg/LaneMarkingArrayPubSubTypes.h"
 #include "lanegeo_msgs/srv/LoadMapPubSubTypes.h"
 #include "nav_msgs/msg/OdometryPubSubTypes.h"
@@ -73,6 +77,46 @@ TEST(TypeSupport, GuardedTypeReadsAGoodSampleAndRefusesItTruncated) {
 
   payload.length -= 8;  // the last point's y missing
   EXPECT_FALSE(type.deserialize(&payload, &back));
+}
+
+// A shard's writer thread and its receive thread compute VehicleState keys on the one type
+// object of the participant. Each thread's keys, computed 2000 times on the shared object
+// while the other thread does the same, must equal the keys of a type object of its own
+// (computed alone first). The generated getKey alone shares its key buffer: under TSan a
+// data race, without it now and then another vehicle's handle.
+TEST(TypeSupport, GuardedKeyedTypeGivesEachThreadItsOwnKeys) {
+  using State = lanegeo_fleet::msg::VehicleState;
+  using Handle = eprosima::fastrtps::rtps::InstanceHandle_t;
+  constexpr int kVehicles = 8;
+  constexpr int kRounds = 250;
+  const auto keysOf = [](auto& type, std::vector<State>& states) {
+    std::vector<Handle> keys(states.size());
+    for (std::size_t i = 0; i < states.size(); ++i) EXPECT_TRUE(type.getKey(&states[i], &keys[i], true));
+    return keys;
+  };
+  std::vector<State> mine(kVehicles), theirs(kVehicles);
+  for (int i = 0; i < kVehicles; ++i) {
+    mine[static_cast<std::size_t>(i)].vehicle("/car" + std::to_string(i));
+    theirs[static_cast<std::size_t>(i)].vehicle("/truck" + std::to_string(100 + i));
+  }
+  lanegeo_fleet::msg::VehicleStatePubSubType reference;
+  const std::vector<Handle> mine_expected = keysOf(reference, mine);
+  const std::vector<Handle> theirs_expected = keysOf(reference, theirs);
+  ASSERT_NE(mine_expected[0], theirs_expected[0]);
+
+  dds::GuardedTypeSupport<lanegeo_fleet::msg::VehicleStatePubSubType> shared;
+  int mine_wrong = 0, theirs_wrong = 0;
+  const auto run = [&](std::vector<State>& states, const std::vector<Handle>& expected, int& wrong) {
+    for (int r = 0; r < kRounds; ++r) {
+      const std::vector<Handle> keys = keysOf(shared, states);
+      for (std::size_t i = 0; i < keys.size(); ++i) wrong += keys[i] == expected[i] ? 0 : 1;
+    }
+  };
+  std::thread other([&] { run(theirs, theirs_expected, theirs_wrong); });
+  run(mine, mine_expected, mine_wrong);
+  other.join();
+  EXPECT_EQ(mine_wrong, 0);
+  EXPECT_EQ(theirs_wrong, 0);
 }
 
 }  // namespace

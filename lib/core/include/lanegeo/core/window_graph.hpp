@@ -75,8 +75,9 @@ struct WindowGraphConfig {
   // 3: an end 3 σ off keeps half its weight, one 30 σ off 1 %.
   double end_cauchy_scale_sigma = 3.0;
   // The point-to-line landmarks of a frame as one 5-row residual block of the same cost,
-  // gradient and Gauss-Newton Hessian (line_set_residual.hpp) when no robust loss applies
-  // to them; false: one block per landmark (the previous form, kept for the benchmark).
+  // gradient and Gauss-Newton Hessian (LineSet, line_set_residual.hpp) when no robust loss
+  // applies to them, and its marking ends as one 4-row block (EndSetResidual, every
+  // preset); false: one block per landmark (the previous form, kept for the benchmark).
   bool compress_line_landmarks = true;
   int max_iterations = 6;                      // Ceres iterations per solve
   // Ceres time limit per solve (s); 0 (default): none. max_iterations is the working bound;

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "lanegeo/core/residuals.hpp"
+
 namespace lanegeo::core {
 
 void LineSet::add(const Eigen::Vector2d& d, const Eigen::Vector2d& l, const Eigen::Vector2d& n, double sigma_m) {
@@ -46,8 +48,7 @@ EndSetResidual::EndSetResidual(double cauchy_scale) {
 }
 
 void EndSetResidual::add(const Eigen::Vector2d& d, const Eigen::Vector2d& l, const Eigen::Matrix2d& covariance) {
-  // As PointToPointResidual: Ω = Σ⁻¹ = LᵀL with L upper triangular.
-  ends_.push_back({d, l, Eigen::Matrix2d(covariance.inverse()).llt().matrixU()});
+  ends_.push_back({d, l, sqrtInformation(covariance)});  // as PointToPointResidual
 }
 
 namespace {
@@ -74,11 +75,10 @@ bool EndSetResidual::Evaluate(double const* const* parameters, double* residuals
   const double c = std::cos(x[2]), s = std::sin(x[2]);
   Eigen::Matrix4d g = Eigen::Matrix4d::Zero();  // [[H, g], [gᵀ, cost]] (header)
   for (const End& k : ends_) {
-    const Eigen::Vector2d rd(c * k.d.x() - s * k.d.y(), s * k.d.x() + c * k.d.y());
-    const Eigen::Vector2d r = k.sqrt_info * (rd + Eigen::Vector2d(x[0], x[1]) - k.l);  // Eq. 1
+    Eigen::Matrix<double, 2, 3> de;
+    const Eigen::Vector2d r = k.sqrt_info * landmarkError(k.d, k.l, x, c, s, &de);  // Eq. 1
     Eigen::Matrix<double, 2, 4> jr;  // [J r]
-    jr << 1.0, 0.0, -rd.y(), 0.0, 0.0, 1.0, rd.x(), 0.0;
-    jr.leftCols<3>() = k.sqrt_info * jr.leftCols<3>();
+    jr.leftCols<3>() = k.sqrt_info * de;
     jr.col(3) = r;
     const double sq = r.squaredNorm();
     double rho[3] = {sq, 1.0, 0.0};

@@ -13,15 +13,13 @@ PointToLineResidual::PointToLineResidual(const Eigen::Vector2d& detection,
 bool PointToLineResidual::Evaluate(double const* const* parameters, double* residuals,
                                    double** jacobians) const {
   const double* x = parameters[0];
-  const double c = std::cos(x[2]), s = std::sin(x[2]);
-  const Eigen::Vector2d rd(c * d_.x() - s * d_.y(), s * d_.x() + c * d_.y());
-  const Eigen::Vector2d e = rd + Eigen::Vector2d(x[0], x[1]) - l_;
+  Eigen::Matrix<double, 2, 3> de;
+  const Eigen::Vector2d e = landmarkError(d_, l_, x, std::cos(x[2]), std::sin(x[2]), &de);
   residuals[0] = inv_sigma_ * n_.dot(e);  // Eq. 1, normal component
   if (jacobians != nullptr && jacobians[0] != nullptr) {
-    const Eigen::Vector2d drd(-rd.y(), rd.x());  // dR/dθ d
     jacobians[0][0] = inv_sigma_ * n_.x();
     jacobians[0][1] = inv_sigma_ * n_.y();
-    jacobians[0][2] = inv_sigma_ * n_.dot(drd);
+    jacobians[0][2] = inv_sigma_ * n_.dot(de.col(2));  // n · (dR/dθ d)
   }
   return true;
 }
@@ -29,24 +27,17 @@ bool PointToLineResidual::Evaluate(double const* const* parameters, double* resi
 PointToPointResidual::PointToPointResidual(const Eigen::Vector2d& detection,
                                            const Eigen::Vector2d& landmark,
                                            const Eigen::Matrix2d& covariance_world)
-    : d_(detection), l_(landmark) {
-  // Ω = Σ⁻¹ = LᵀL with L = (chol(Ω))ᵀ upper triangular.
-  const Eigen::Matrix2d info = covariance_world.inverse();
-  sqrt_info_ = info.llt().matrixU();
-}
+    : d_(detection), l_(landmark), sqrt_info_(sqrtInformation(covariance_world)) {}
 
 bool PointToPointResidual::Evaluate(double const* const* parameters, double* residuals,
                                     double** jacobians) const {
   const double* x = parameters[0];
-  const double c = std::cos(x[2]), s = std::sin(x[2]);
-  const Eigen::Vector2d rd(c * d_.x() - s * d_.y(), s * d_.x() + c * d_.y());
-  const Eigen::Vector2d e = rd + Eigen::Vector2d(x[0], x[1]) - l_;  // Eq. 1
+  Eigen::Matrix<double, 2, 3> j;
+  const Eigen::Vector2d e = landmarkError(d_, l_, x, std::cos(x[2]), std::sin(x[2]), &j);  // Eq. 1
   const Eigen::Vector2d r = sqrt_info_ * e;
   residuals[0] = r.x();
   residuals[1] = r.y();
   if (jacobians != nullptr && jacobians[0] != nullptr) {
-    Eigen::Matrix<double, 2, 3> j;
-    j << 1.0, 0.0, -rd.y(), 0.0, 1.0, rd.x();
     const Eigen::Matrix<double, 2, 3> wj = sqrt_info_ * j;
     for (int a = 0; a < 2; ++a)
       for (int b = 0; b < 3; ++b) jacobians[0][a * 3 + b] = wj(a, b);  // row-major

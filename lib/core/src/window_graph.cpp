@@ -14,11 +14,8 @@
 
 namespace lanegeo::core {
 
-
 double landmarkResidualSq(const GraphLandmark& lm, bool point_to_line, const Eigen::Vector3d& x) {
-  const double c = std::cos(x[2]), s = std::sin(x[2]);
-  const Eigen::Vector2d e(c * lm.detection.x() - s * lm.detection.y() + x[0] - lm.landmark.x(),
-                          s * lm.detection.x() + c * lm.detection.y() + x[1] - lm.landmark.y());
+  const Eigen::Vector2d e = landmarkError(lm.detection, lm.landmark, x.data(), std::cos(x[2]), std::sin(x[2]));
   if (point_to_line && !lm.point_to_point) {
     const Eigen::Vector2d n = lm.normal.normalized();
     const double r = n.dot(e);

@@ -18,11 +18,9 @@ namespace {
 
 // `point_to_line` is the graph's setting; a marking end is point-to-point regardless.
 ceres::CostFunction* landmarkCost(const GraphLandmark& lm, bool point_to_line) {
-  if (point_to_line && !lm.point_to_point) {
-    const double var = lm.normal.normalized().dot(lm.covariance * lm.normal.normalized());
+  if (point_to_line && !lm.point_to_point)
     return new PointToLineResidual(lm.detection, lm.landmark, lm.normal,
-                                   std::sqrt(std::max(var, 1e-8)));
-  }
+                                   lineSigma(lm.normal.normalized(), lm.covariance));
   return new PointToPointResidual(lm.detection, lm.landmark, lm.covariance);
 }
 
@@ -53,7 +51,7 @@ void WindowGraph::buildBlocks(std::size_t k) {
       ends->add(lm.detection, lm.landmark, lm.covariance);
     } else if (inLineSet(lm, config_)) {
       const Eigen::Vector2d n = lm.normal.normalized();  // as landmarkCost weighs it
-      lines.add(lm.detection, lm.landmark, n, std::sqrt(std::max(n.dot(lm.covariance * n), 1e-8)));
+      lines.add(lm.detection, lm.landmark, n, lineSigma(n, lm.covariance));
     } else {
       b.single.emplace_back(landmarkCost(lm, config_.point_to_line));
     }

@@ -116,21 +116,18 @@ void addLandmarks(NormalEquations& ne, Eigen::Index block, const std::vector<Gra
     const Eigen::Matrix2d cov =
         reporting ? Eigen::Matrix2d(lm.covariance + lm.reported_extra_variance_m2 * Eigen::Matrix2d::Identity())
                   : lm.covariance;
-    const Eigen::Vector2d rd(c * lm.detection.x() - s * lm.detection.y(),
-                             s * lm.detection.x() + c * lm.detection.y());
-    const Eigen::Vector2d e = rd + x.head<2>() - lm.landmark;  // Eq. 1
-    Eigen::Matrix<double, 2, 3> de;                               // ∂e / ∂(x, y, θ)
-    de << 1.0, 0.0, -rd.y(), 0.0, 1.0, rd.x();
+    Eigen::Matrix<double, 2, 3> de;
+    const Eigen::Vector2d e = landmarkError(lm.detection, lm.landmark, x.data(), c, s, &de);  // Eq. 1
     if (config.point_to_line && !lm.point_to_point) {  // PointToLineResidual
       const Eigen::Vector2d n = lm.normal.normalized();
-      const double inv_sigma = 1.0 / std::sqrt(std::max(n.dot(cov * n), 1e-8));
+      const double inv_sigma = 1.0 / lineSigma(n, cov);
       const Eigen::Matrix<double, 1, 1> r(inv_sigma * n.dot(e));
       const Eigen::Matrix<double, 1, 3> j = inv_sigma * n.transpose() * de;
       ne.add<1, 1>(r, j, {block}, loss.get());
       continue;
     }
     // PointToPointResidual: r = L e with LᵀL = Σ⁻¹.
-    const Eigen::Matrix2d l = Eigen::Matrix2d(cov.inverse()).llt().matrixU();
+    const Eigen::Matrix2d l = sqrtInformation(cov);
     const Eigen::Vector2d r = l * e;
     const Eigen::Matrix<double, 2, 3> j = l * de;
     ne.add<2, 1>(r, j, {block}, loss.get());

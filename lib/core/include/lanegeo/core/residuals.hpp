@@ -4,12 +4,32 @@
 
 #include <ceres/ceres.h>
 
+#include <Eigen/Cholesky>
 #include <Eigen/Core>
+#include <algorithm>
 #include <cmath>
 
 #include "lanegeo/core/robust_losses.hpp"
 
 namespace lanegeo::core {
+
+/// Eq. 1's error e = R(θ) d + t - l at the pose x = (x, y, θ), with c = cos θ and s = sin θ
+/// given (one rotation for all of a frame's landmarks); `de`, when given: ∂e / ∂(x, y, θ).
+/// Every landmark residual below and the window's normal equations evaluate it.
+inline Eigen::Vector2d landmarkError(const Eigen::Vector2d& d, const Eigen::Vector2d& l, const double* x,
+                                     double c, double s, Eigen::Matrix<double, 2, 3>* de = nullptr) {
+  const Eigen::Vector2d rd(c * d.x() - s * d.y(), s * d.x() + c * d.y());
+  if (de != nullptr) *de << 1.0, 0.0, -rd.y(), 0.0, 1.0, rd.x();
+  return rd + Eigen::Vector2d(x[0], x[1]) - l;
+}
+/// L with LᵀL = Ω = Σ⁻¹ (upper triangular): the whitening of the point-to-point form.
+inline Eigen::Matrix2d sqrtInformation(const Eigen::Matrix2d& covariance) {
+  return Eigen::Matrix2d(covariance.inverse()).llt().matrixU();
+}
+/// σ of the point-to-line form: √(nᵀ Σ n) for the unit normal n, at least 1e-4 m.
+inline double lineSigma(const Eigen::Vector2d& unit_normal, const Eigen::Matrix2d& covariance) {
+  return std::sqrt(std::max(unit_normal.dot(covariance * unit_normal), 1e-8));
+}
 
 /// Eq. 1, point-to-line form: r = nᵀ (R_i d_ik + t_i - l_ik) / σ_ik, with n the unit normal
 /// of the map marking at l_ik and σ_ik² = nᵀ Σ_ik n (Σ_ik of Eq. 12, world frame). The map

@@ -139,7 +139,7 @@ localizer:
     map_pairs_per_sample: 6                 # map pairs tried per sampled detection pair
     max_candidates_per_point: 256           # map candidates kept per detection point
     score_points: 64                        # detection points in the scoring subset
-    stop_confidence: 0.999                  # adaptive stop: sampling ends once a right hypothesis was scored with this confidence; 0: always max_hypotheses (the paper's fixed count)
+    stop_confidence: 0.99999                # adaptive stop: sampling ends once a right hypothesis was scored with this confidence; 0: always max_hypotheses (the paper's fixed count)
     stop_min_pairs: 16                      # map pairs drawn (scored or outside the search area) before the adaptive stop may end the search
     refit_iterations: 4                     # Gauss-Newton iterations of the least-squares refit
     time_budget_ms: 0.0                     # ms, sampling stops after this; 0: no wall-clock limit (results independent of load; max_hypotheses is the bound)

@@ -1,10 +1,11 @@
 // lanegeo_bench_core: per-frame cost of Localizer::process for every preset on the
 // simulator's town + rural drive, DC-SAC alone at full Φ on the most informative
-// (intersection) frames, and the per-frame cost with a 10 km vs a 1000 km map.
+// (intersection) frames of three drives, and the per-frame cost with a 10 km vs a 1000 km map.
 // Times are per-thread CPU time (the machine is shared; wall time is reported beside it).
 #include <benchmark/benchmark.h>
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
@@ -70,53 +71,78 @@ void BM_ProcessTownRural(benchmark::State& state, const std::string& preset) {
   runFrames(state, preset, d.map, d.frames, &d.groundtruth);
 }
 
-/// DC-SAC alone at full Φ = (5 m, 5 m, 0.2 rad) on the 50 most informative frames (most
-/// negative pseudo-entropy: junctions), predicted pose = the odometry prior.
-/// DC-SAC alone at full Φ on the 50 most informative frames of townRural(); range(0) = 1:
-/// with the adaptive stop (the default), 0: without (dcsac.stop_confidence 0, always
-/// max_hypotheses). Accuracy: the planar error of x̄ ⊕ ΔT* against the ground truth.
+/// DC-SAC alone at full Φ = (5 m, 5 m, 0.2 rad), predicted pose = the odometry prior, on
+/// the 50 most informative frames (most negative pseudo-entropy: junctions) of each of three
+/// drives (town-rural, urban, rural; seed 1) whose true correction x̄⁻¹ ⊕ x lies inside Φ
+/// (a frame whose answer is outside Φ tells nothing about the search). range(0) = 1: with the
+/// adaptive stop (the default), 0: without (dcsac.stop_confidence 0, always max_hypotheses).
+/// Accuracy: the planar error of x̄ ⊕ ΔT* against the ground truth; `found` is the share of
+/// frames within 0.3 m (τ) of it.
+struct FullPhiFrame {
+  const Drive* drive = nullptr;
+  std::size_t index = 0;
+  std::vector<core::DalmrPoint> points;
+};
+
+std::vector<FullPhiFrame> fullPhiFrames(const core::LocalizerConfig& cfg) {
+  static const Drive urban = makeDrive("urban", 1, 2.0), rural = makeDrive("rural", 1);
+  std::vector<FullPhiFrame> out;
+  const core::SearchArea phi = cfg.dcsac.maxArea();
+  for (const Drive* d : {&townRural(), &urban, &rural}) {
+    std::vector<std::pair<double, FullPhiFrame>> by_entropy;
+    for (std::size_t i = 0; i < d->frames.size(); ++i) {
+      const core::Pose2 truth = d->frames[i].prior.inverse().compose(d->groundtruth[i]);
+      if (std::abs(truth.x) > phi.x_m || std::abs(truth.y) > phi.y_m || std::abs(truth.yaw) > phi.yaw_rad)
+        continue;
+      FullPhiFrame f{d, i, {}};
+      std::vector<core::Polyline2> clean;
+      for (const core::DetectedMarking& m : d->frames[i].markings) {
+        core::CleanedPolyline c = core::cleanPolyline(m.points, 0.01);
+        if (c.points.size() < 2) continue;
+        const auto p = core::dalmrPoints(c.points, static_cast<std::uint32_t>(clean.size()),
+                                         d->map->config().dalmr, 500, m.type);
+        f.points.insert(f.points.end(), p.begin(), p.end());
+        clean.push_back(std::move(c.points));
+      }
+      by_entropy.emplace_back(core::pseudoEntropy(clean, cfg.self_tuning.entropy, 500), std::move(f));
+    }
+    std::sort(by_entropy.begin(), by_entropy.end(),
+              [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (std::size_t k = 0; k < by_entropy.size() && k < 50; ++k) out.push_back(std::move(by_entropy[k].second));
+  }
+  return out;
+}
+
 void BM_DcSacFullPhi(benchmark::State& state) {
-  const Drive& d = townRural();
   core::LocalizerConfig cfg = core::presetConfig("dcsac");
   if (state.range(0) == 0) cfg.dcsac.stop_confidence = 0.0;
-  std::vector<std::pair<double, std::size_t>> by_entropy;
-  std::vector<std::vector<core::DalmrPoint>> points(d.frames.size());
-  for (std::size_t i = 0; i < d.frames.size(); ++i) {
-    std::vector<core::Polyline2> clean;
-    for (const core::DetectedMarking& m : d.frames[i].markings) {
-      core::CleanedPolyline c = core::cleanPolyline(m.points, 0.01);
-      if (c.points.size() < 2) continue;
-      const auto p = core::dalmrPoints(c.points, static_cast<std::uint32_t>(clean.size()),
-                                       d.map->config().dalmr, 500, m.type);
-      points[i].insert(points[i].end(), p.begin(), p.end());
-      clean.push_back(std::move(c.points));
-    }
-    by_entropy.emplace_back(core::pseudoEntropy(clean, cfg.self_tuning.entropy, 500), i);
-  }
-  std::sort(by_entropy.begin(), by_entropy.end());
-  by_entropy.resize(50);
+  static const std::vector<FullPhiFrame> frames = fullPhiFrames(cfg);
   std::vector<double> cpu, error_m;
-  std::size_t hypotheses = 0, runs = 0;
+  std::size_t hypotheses = 0, runs = 0, found = 0;
   core::LocalMap local;
   core::Xoshiro256ss rng(1);
   for (auto _ : state) {
-    for (const auto& [s, i] : by_entropy) {
-      const core::Pose2 predicted = d.frames[i].prior;
-      local.build(*d.map, predicted.translation(), 60.0, 1.0);
+    for (const FullPhiFrame& f : frames) {
+      const core::Pose2 predicted = f.drive->frames[f.index].prior;
+      local.build(*f.drive->map, predicted.translation(), 60.0, 1.0);
       const double c0 = threadCpuMs();
       const core::DcSacResult r =
-          core::runDcSac(points[i], local, predicted, cfg.dcsac.maxArea(), cfg.dcsac, rng);
+          core::runDcSac(f.points, local, predicted, cfg.dcsac.maxArea(), cfg.dcsac, rng);
       cpu.push_back(threadCpuMs() - c0);
       hypotheses += r.hypotheses_tried;
       ++runs;
-      error_m.push_back((predicted.compose(r.correction).translation() - d.groundtruth[i].translation()).norm());
+      error_m.push_back(
+          (predicted.compose(r.correction).translation() - f.drive->groundtruth[f.index].translation()).norm());
+      if (error_m.back() <= cfg.dcsac.inlier_threshold_m) ++found;
     }
   }
+  state.counters["frames"] = static_cast<double>(frames.size());
   state.counters["cpu_median_ms"] = percentile(cpu, 0.5);
   state.counters["cpu_p99_ms"] = percentile(cpu, 0.99);
   state.counters["error_median_m"] = percentile(error_m, 0.5);
   state.counters["error_p90_m"] = percentile(error_m, 0.9);
   state.counters["error_max_m"] = percentile(error_m, 1.0);
+  state.counters["found_share"] = static_cast<double>(found) / static_cast<double>(runs);
   state.counters["hypotheses_mean"] = static_cast<double>(hypotheses) / static_cast<double>(runs);
 }
 
@@ -158,7 +184,7 @@ BENCHMARK_CAPTURE(BM_ProcessTownRural, self_tuning, std::string("self_tuning"))-
 BENCHMARK_CAPTURE(BM_ProcessTownRural, self_tuning_cov, std::string("self_tuning_cov"))->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ProcessTownRural, dcs, std::string("dcs"))->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ProcessTownRural, gnc, std::string("gnc"))->Iterations(1)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_DcSacFullPhi)->Arg(1)->Arg(0)->Iterations(2)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DcSacFullPhi)->Arg(1)->Arg(0)->Iterations(10)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_MapSize)->Arg(10)->Arg(1000)->Iterations(1)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

@@ -57,7 +57,7 @@ struct DcSacConfig {
   // Adaptive stop (above): confidence that a right hypothesis was drawn; 0: off (always
   // max_hypotheses, the paper's fixed count). stop_min_pairs: map pairs drawn (scored or
   // outside Φ) before it may stop.
-  double stop_confidence = 0.999;
+  double stop_confidence = 0.99999;
   std::size_t stop_min_pairs = 16;
   std::size_t refit_iterations = 4;        // Gauss-Newton iterations of the refit
   // Stop sampling after this (ms); 0 (default): no wall-clock limit. max_hypotheses is the

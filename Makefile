@@ -36,11 +36,14 @@ test-netns: build
 	cd $(BUILD_DIR) && ctest --output-on-failure -L netns
 
 # The paper's comparison over many seeds (issue 14): every preset on four generated drives
-# in both map styles, seeds 1-10, each cut to 1 km; writes paper/paper_tables.md in the
-# build directory. About 40 min on two quiet cores (estimated, not yet run whole);
-# PAPER_ARGS narrows it, e.g. PAPER_ARGS="--seeds 3 --km 0.5".
+# in both map styles, seeds 1-10, each cut to 1 km, into paper/paper_tables.md in the build
+# directory (344 s on two quiet cores, 2026-12-22); then the figures of README.md (town-rural
+# in both map styles, dcsac against self_tuning_cov) into paper/figures, whose files
+# docs/figures holds. PAPER_ARGS narrows the tables, e.g. PAPER_ARGS="--seeds 3 --km 0.5".
 paper-tables: build
 	$(BUILD_DIR)/bin/lanegeo paper-tables --out $(BUILD_DIR)/paper $(PAPER_ARGS)
+	$(BUILD_DIR)/bin/lanegeo eval sim:town-rural sim:town-rural-hd --methods dcsac,self_tuning_cov \
+	  --out $(BUILD_DIR)/paper/figures --zoom 650,120,750,180
 
 # 24 h of driving at 10 Hz through a spawned lanegeo-service, closed loop (README.md, "Soak"):
 # the rural drive of seed 3 looped; RSS and p99 sampled every SOAK_SAMPLE frames into

@@ -41,13 +41,15 @@ ServiceLink::~ServiceLink() {
 
 void ServiceLink::createEndpoints(const DdsClientOptions& o, dds::Reliability input_reliability) {
   auto& p = *p_;
+  // Synchronous, as a ROS 2 publisher sends since Humble: the sample leaves from the
+  // caller's thread, without a hand-over to Fast DDS's asynchronous writer thread.
   odometry_writer_ = &p.createWriter(
       p.topic<nav_msgs::msg::OdometryPubSubType>(serviceTopic(o, dds::names::kOdometry)),
-      dds::writerQos(input_reliability, 50));
+      dds::writerQos(input_reliability, 50, dds::PublishMode::Synchronous));
   markings_writer_ = &p.createWriter(
       p.topic<lanegeo_msgs::msg::LaneMarkingArrayPubSubType>(
           serviceTopic(o, dds::names::kLaneMarkings)),
-      dds::writerQos(input_reliability, 5));
+      dds::writerQos(input_reliability, 5, dds::PublishMode::Synchronous));
   pose_reader_ = &p.createReader(
       p.topic<geometry_msgs::msg::PoseWithCovarianceStampedPubSubType>(
           serviceTopic(o, dds::names::kPose)),

@@ -20,6 +20,7 @@ struct BenchFleetOptions {
   double rate_hz = 10.0;
   double p99_limit_ms = 50.0;
   double warmup_s = 3.0;        // each vehicle's first seconds: out of the steady p99
+  double join_s = 0.0;          // vehicle k of N joins k/N of this after the first (0: at once)
   std::size_t baseline_vehicles = 4;
   int failover_kills = 10;      // kill -9 of a shard, alternately, each restarted (0: none)
   std::size_t failover_vehicles = 6;

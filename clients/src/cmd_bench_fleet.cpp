@@ -68,6 +68,7 @@ StepResult runStep(const BenchFleetOptions& o, const FleetDrives& all, const std
   settings.replay.frames_per_s = o.rate_hz;
   settings.replay.max_frames = static_cast<std::size_t>(o.step_s * o.rate_hz);
   settings.discovery_timeout = std::chrono::milliseconds(60000);
+  settings.join_s = o.join_s;
   const std::size_t history_before = status.history().size();
   const auto start = Clock::now();
   const auto runs = runFleetVehicles(o.dds, fleet, settings);
@@ -135,13 +136,22 @@ void printHeader() {
             << std::setw(9) << "idle MiB" << std::setw(9) << "RSS MiB" << std::setw(8) << "MiB/veh" << "  sustained\n";
 }
 
+/// 5 -> "5", 1.5 -> "1.5" (no trailing zeros, no stream state changed).
+std::string trimmedNumber(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
 int runBenchFleet(BenchFleetOptions o) {
   if (o.service.empty()) o.service = siblingService();
   if (o.work_dir.empty()) o.work_dir = (fs::temp_directory_path() / ("lanegeo-bench-fleet-" + std::to_string(getpid()))).string();
   fs::create_directories(o.work_dir);
   const auto t0 = Clock::now();
   auto over_budget = [&] { return std::chrono::duration<double>(Clock::now() - t0).count() > o.budget_s; };
-  std::cout << "bench fleet: " << o.rate_hz << " Hz per vehicle, " << o.step_s << " s per step, sustained = zero drops and "
+  std::cout << "bench fleet: " << o.rate_hz << " Hz per vehicle, " << o.step_s << " s per step, "
+            << (o.join_s > 0.0 ? "vehicles joining over " + trimmedNumber(o.join_s) + " s, " : "all vehicles at once, ")
+            << "sustained = zero drops and "
             << "end-to-end p99 <= " << o.p99_limit_ms << " ms; " << std::thread::hardware_concurrency()
             << " cores, load " << loadAverage() << "; latencies in ms (p99 st: after each vehicle's first " << o.warmup_s
             << " s; svc: receipt -> pose in the service, alg: the method, worst period of lanegeo/fleet/status)" << " (shared machine: other processes take CPU too; the vehicles' "
@@ -226,6 +236,10 @@ void addBenchFleetCommand(CLI::App& app) {
   cmd->add_option("--rate", o->rate_hz, "Frames per second per vehicle")->check(CLI::PositiveNumber)->capture_default_str();
   cmd->add_option("--p99-ms", o->p99_limit_ms, "End-to-end p99 limit of a sustained step")->capture_default_str();
   cmd->add_option("--warmup-s", o->warmup_s, "Each vehicle's first seconds, left out of the steady p99")
+      ->capture_default_str();
+  cmd->add_option("--join-s", o->join_s,
+                  "Vehicle k of N joins k/N of this many seconds after the first (0: all in the first frame period)")
+      ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   cmd->add_option("--baseline-vehicles", o->baseline_vehicles, "Single-vehicle services of the baseline (0: none)")
       ->capture_default_str();

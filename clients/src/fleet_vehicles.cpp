@@ -123,8 +123,9 @@ std::vector<VehicleRun> runFleetVehicles(const DdsClientOptions& dds, const Flee
       }
       const auto start = gate.arriveAndWait();
       if (!matched) return;
-      if (paced && s.stagger) {
-        const double offset_s = static_cast<double>(k) / static_cast<double>(n) / s.replay.frames_per_s;
+      if (paced && (s.stagger || s.join_s > 0.0)) {
+        const double share = static_cast<double>(k) / static_cast<double>(n);
+        const double offset_s = (s.stagger ? share / s.replay.frames_per_s : 0.0) + share * s.join_s;
         std::this_thread::sleep_until(start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                                   std::chrono::duration<double>(offset_s)));
       }

@@ -48,6 +48,9 @@ struct FleetRunSettings {
   std::chrono::milliseconds discovery_timeout{30000};  // per vehicle, for the service to match
   /// Open loop: vehicle k starts k/N of a frame period after the first (not all at once).
   bool stagger = true;
+  /// Open loop: vehicle k also joins k/N of this many seconds after the first, as a fleet's
+  /// vehicles connect over time (0: all within the first frame period).
+  double join_s = 0.0;
   /// Called once, on a vehicle's thread, when every vehicle has matched (or failed to) and
   /// the first frames are about to go out (the benchmark's kill schedule starts there).
   std::function<void()> on_start;

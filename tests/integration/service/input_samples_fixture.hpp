@@ -45,13 +45,14 @@ class InputSamplesTest : public ::testing::Test {
   }
 
   /// Odometry up to and just past the frame's stamp (from odometry index `next_odo_`),
-  /// then the frame; true when its pose arrived within 3 s.
+  /// then the frame; true when its pose arrived (within 3 s, times the sanitizer builds'
+  /// scale: what is asserted is that it arrives, not when).
   bool sendGood(const io::DetectionFrame& frame) {
     while (next_odo_ < odometry_.size() && odometry_[next_odo_].stamp <= frame.stamp) {
       link_->publishOdometry(odometry_[next_odo_++]);
     }
     if (next_odo_ < odometry_.size()) link_->publishOdometry(odometry_[next_odo_++]);
-    return sendFrameOnly(frame, std::chrono::milliseconds(3000));
+    return sendFrameOnly(frame, scaledGuard(std::chrono::milliseconds(3000)));
   }
   /// true when a pose of the frame's stamp arrived after sending it (within `wait`).
   bool sendFrameOnly(const io::DetectionFrame& frame, std::chrono::milliseconds wait) {

@@ -32,8 +32,9 @@ std::string loopbackProfile();
 std::uint32_t serviceTestDomain();
 /// `guard` times LANEGEO_TEST_TIME_SCALE (1..20; unset: 1), which CTest sets in sanitizer
 /// builds (LANEGEO_TEST_TIMEOUT_SCALE, cmake/LanegeoTesting.cmake). Only for hang guards:
-/// a child's SIGTERM grace, the service's start-up wait, a command's timeout; never for
-/// what a test asserts about time.
+/// a child's SIGTERM grace, the service's start-up wait, a command's timeout, the wait for
+/// a pose whose arrival (not its latency) a test asserts; never for what a test asserts
+/// about time.
 std::chrono::milliseconds scaledGuard(std::chrono::milliseconds guard);
 
 /// A fresh directory under $TMPDIR (or /tmp), removed with its contents at destruction.

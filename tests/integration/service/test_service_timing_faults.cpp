@@ -68,7 +68,7 @@ TEST_F(TimingFaults, LateAndOutOfOrderOdometryStillGivesEveryFrameItsPose) {
     while (next_odo_ < odometry_.size() && odometry_[next_odo_].stamp <= frames_[i].stamp + 0.05) {
       link_->publishOdometry(odometry_[next_odo_++]);
     }
-    late_ok += link_->poses().waitForCount(before + 1, std::chrono::seconds(3)) ? 1 : 0;
+    late_ok += link_->poses().waitForCount(before + 1, scaledGuard(std::chrono::seconds(3))) ? 1 : 0;
   }
   EXPECT_EQ(late_ok, 30U);
   // Out of order: each pair of odometry samples sent newer first; the older one of each
@@ -80,7 +80,7 @@ TEST_F(TimingFaults, LateAndOutOfOrderOdometryStillGivesEveryFrameItsPose) {
     link_->publishOdometry(odometry_[next_odo_]);
     next_odo_ += 2;
     ++swapped;
-    EXPECT_TRUE(sendFrameOnly(frames_[i], std::chrono::seconds(3))) << "frame " << i;
+    EXPECT_TRUE(sendFrameOnly(frames_[i], scaledGuard(std::chrono::seconds(3)))) << "frame " << i;
     EXPECT_TRUE(sendGood(frames_[i + 1])) << "frame " << i + 1;
   }
   const auto d = waitForDiagnostics(

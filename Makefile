@@ -106,9 +106,10 @@ test-asan: san-configure
 	cd $(SAN_DIR) && $(SANITIZER_ENV) ctest --output-on-failure -LE '$(ASAN_LABELS_EXCLUDE)' \
 	  $(if $(strip $(ASAN_TESTS)),-R '$(ASAN_TESTS)')
 
-# The service's fault-injection tests under ASan, meant for .ci/run after make fuzz-smoke; not
-# in it: the one whole CI run with it (2026-12-17, load ~4) failed in it after 30 min, 2 tests
-# of test_service_timing_faults short of their poses within 3 s of wall time each.
+# The service's fault-injection tests under ASan, in .ci/run after make fuzz-smoke (whose
+# build-fuzz/ it reuses): 4 min 53 s on 2026-12-22, the four tests 62 s. (The one whole CI run
+# with it on 2026-12-17 failed in it: two timing_faults tests waited 3 s of wall time for a
+# pose; those waits now scale with LANEGEO_TEST_TIME_SCALE in sanitizer builds.)
 test-asan-ci:
 	$(MAKE) test-asan $(ASAN_CI_ARGS)
 

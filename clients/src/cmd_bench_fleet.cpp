@@ -136,22 +136,18 @@ void printHeader() {
             << std::setw(9) << "idle MiB" << std::setw(9) << "RSS MiB" << std::setw(8) << "MiB/veh" << "  sustained\n";
 }
 
-/// 5 -> "5", 1.5 -> "1.5" (no trailing zeros, no stream state changed).
-std::string trimmedNumber(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
-
 int runBenchFleet(BenchFleetOptions o) {
   if (o.service.empty()) o.service = siblingService();
   if (o.work_dir.empty()) o.work_dir = (fs::temp_directory_path() / ("lanegeo-bench-fleet-" + std::to_string(getpid()))).string();
   fs::create_directories(o.work_dir);
   const auto t0 = Clock::now();
   auto over_budget = [&] { return std::chrono::duration<double>(Clock::now() - t0).count() > o.budget_s; };
-  std::cout << "bench fleet: " << o.rate_hz << " Hz per vehicle, " << o.step_s << " s per step, "
-            << (o.join_s > 0.0 ? "vehicles joining over " + trimmedNumber(o.join_s) + " s, " : "all vehicles at once, ")
-            << "sustained = zero drops and "
+  std::cout << "bench fleet: " << o.rate_hz << " Hz per vehicle, " << o.step_s << " s per step, ";
+  if (o.join_s > 0.0)
+    std::cout << "vehicles joining over " << o.join_s << " s, ";
+  else
+    std::cout << "all vehicles at once, ";
+  std::cout << "sustained = zero drops and "
             << "end-to-end p99 <= " << o.p99_limit_ms << " ms; " << std::thread::hardware_concurrency()
             << " cores, load " << loadAverage() << "; latencies in ms (p99 st: after each vehicle's first " << o.warmup_s
             << " s; svc: receipt -> pose in the service, alg: the method, worst period of lanegeo/fleet/status)" << " (shared machine: other processes take CPU too; the vehicles' "

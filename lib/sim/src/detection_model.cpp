@@ -251,7 +251,7 @@ io::DetectionFrame DetectionSimulator::detect(double stamp, const core::Pose2& t
     d.type = clean_type[k];
     d.confidence = static_cast<float>(rng.uniform(config_.confidence_min, 1.0));
     d.points = clean[k];
-    for (auto& p : d.points) p += Vec2(rng.normal(config_.point_noise_sigma_m), rng.normal(config_.point_noise_sigma_m));
+    for (auto& p : d.points) p += rng.normal2(config_.point_noise_sigma_m);
     frame.markings.push_back(std::move(d));
   }
   applyLabelErrors(frame.markings, config_, rng);

@@ -44,7 +44,7 @@ core::Polyline2 shiftedCopy(const core::Polyline2& real, const DetectionNoiseCon
 }
 
 core::Polyline2 freeLine(const DetectionNoiseConfig& c, Rng& rng) {
-  Vec2 p(rng.uniform(c.min_x_m, c.max_x_m), rng.uniform(-c.max_abs_y_m, c.max_abs_y_m));
+  Vec2 p = rng.uniform2(c.min_x_m, c.max_x_m, -c.max_abs_y_m, c.max_abs_y_m);
   double heading = rng.bernoulli(kAlongRoadFraction) ? rng.normal(kAlongRoadHeadingSigmaRad)
                                                      : rng.uniform(-kPi, kPi);
   const double curvature = rng.uniform(-kMaxCurvaturePerM, kMaxCurvaturePerM);
@@ -69,7 +69,7 @@ void appendFalsePositives(const std::vector<core::Polyline2>& real, const Detect
     core::Polyline2 line;
     for (int attempt = 0; attempt < 8 && line.size() < 2; ++attempt) {  // redraw lines that leave the area
       line = parallel ? shiftedCopy(real[rng.index(real.size())], config, rng) : freeLine(config, rng);
-      for (auto& p : line) p += Vec2(rng.normal(config.point_noise_sigma_m), rng.normal(config.point_noise_sigma_m));
+      for (auto& p : line) p += rng.normal2(config.point_noise_sigma_m);
       line = longestInsideRun(line, config);
     }
     if (line.size() < 2) continue;

@@ -15,7 +15,7 @@ io::MapData withDigitisedEnds(io::MapData map, double sigma_m, std::uint64_t see
   for (core::MapMarking& m : map.markings) {
     if (m.points.size() < 2) continue;
     for (Eigen::Vector2d* end : {&m.points.front(), &m.points.back()})
-      *end += Eigen::Vector2d(rng.normal(sigma_m), rng.normal(sigma_m));
+      *end += rng.normal2(sigma_m);
   }
   return map;
 }

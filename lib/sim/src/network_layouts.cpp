@@ -98,8 +98,8 @@ void addRuralLoop(const RuralRoadConfig& config, const TownGridConfig& town,
   const double bend = rng.uniform(20.0, 40.0) * kDegToRad;
   const Vec2 c2 = c1 + rng.uniform(config.min_straight_m, config.max_straight_m) * geom::unitFromAngle(-bend);
   const Vec2 c4 = b + Vec2(rng.uniform(config.min_straight_m, config.max_straight_m), 0.0);
-  const Vec2 c3(std::max(c2.x(), c4.x()) + rng.uniform(0.8, 1.2) * config.min_straight_m,
-                0.5 * (c2.y() + c4.y()) + rng.uniform(-0.1, 0.1) * config.min_straight_m);
+  const Vec2 c3_jitter = rng.uniform2(0.8, 1.2, -0.1, 0.1) * config.min_straight_m;  // y drawn first
+  const Vec2 c3(std::max(c2.x(), c4.x()) + c3_jitter.x(), 0.5 * (c2.y() + c4.y()) + c3_jitter.y());
   const std::vector<Vec2> corners{a, c1, c2, c3, c4, b};
   const auto radii = fittingRadii(corners, config.min_curve_radius_m, config.max_curve_radius_m, rng);
   builder.addRoad(layout.node_ids[ix][j_out], layout.node_ids[ix][j_back],

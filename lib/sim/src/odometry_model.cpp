@@ -94,7 +94,7 @@ std::vector<core::StampedPose> simulateOdometry(const std::vector<core::StampedP
       const double leak = std::exp(-std::max(0.0, dt) / config.local_correlation_time_s);
       const double d = (gt.translation() - groundtruth[i - 1].pose.translation()).norm();
       const double sigma_t = config.local_translation_noise_fraction * d;
-      const Eigen::Vector2d n_vehicle(rng.normal(sigma_t), rng.normal(sigma_t));
+      const Eigen::Vector2d n_vehicle = rng.normal2(sigma_t);
       local = leak * local + gt.rotation() * n_vehicle;
       local_yaw = leak * local_yaw + rng.normal(sigma_yaw);
     }

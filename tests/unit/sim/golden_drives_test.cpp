@@ -7,6 +7,7 @@
 
 #include <cstdint>
 
+#include "lanegeo/sim/rng.hpp"
 #include "lanegeo/sim/scenarios.hpp"
 
 namespace lanegeo::sim {
@@ -65,6 +66,24 @@ TEST(GoldenDrives, DefaultScenariosAreBitIdenticalToBeforeTheEnvelope) {
     EXPECT_EQ(d.groundtruth.size(), g.frames) << g.scenario << " seed " << g.seed;
     EXPECT_EQ(driveHash(d), g.hash) << g.scenario << " seed " << g.seed;
   }
+}
+
+// The pairs of draws are sequenced, y first, whatever order the compiler evaluates a call's
+// arguments in (gcc right to left, clang left to right): the drives above are gcc's.
+TEST(GoldenDrives, PairsOfDrawsTakeYFirstOnEveryCompiler) {
+  Rng pairs(11, 3);
+  Rng single(11, 3);
+  const Eigen::Vector2d n = pairs.normal2(0.5);
+  const double ny = single.normal(0.5);
+  const double nx = single.normal(0.5);
+  EXPECT_EQ(n.x(), nx);
+  EXPECT_EQ(n.y(), ny);
+  const Eigen::Vector2d u = pairs.uniform2(-3.0, -1.0, 10.0, 20.0);
+  const double uy = single.uniform(10.0, 20.0);
+  const double ux = single.uniform(-3.0, -1.0);
+  EXPECT_EQ(u.x(), ux);
+  EXPECT_EQ(u.y(), uy);
+  EXPECT_NE(n.x(), n.y());  // two draws, not one twice
 }
 
 }  // namespace

@@ -2,9 +2,16 @@
 // std::mt19937_64 is fully specified by the standard; the uniform and normal draws below are
 // lib/core's portable distributions (lanegeo/core/random.hpp, instead of
 // std::*_distribution, whose algorithms are implementation-defined) so that the same seed
-// gives bit-identical drives on every standard library.
+// gives bit-identical drives on every standard library and compiler.
+//
+// Never two draws in one expression: C++ leaves the order in which a call's arguments are
+// evaluated unspecified (gcc evaluates `Vec2(rng.normal(), rng.normal())` right to left,
+// clang left to right), so such a line gives different drives per compiler. The pairs below
+// are drawn in sequenced statements, y first: the order gcc gave the drives every figure was
+// measured on.
 #pragma once
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <random>
 
@@ -30,6 +37,18 @@ class Rng {
   std::size_t index(std::size_t n);
   /// True with probability p.
   bool bernoulli(double p) { return uniform() < p; }
+  /// (x, y) each normal with mean 0 and standard deviation `sigma`; y is drawn first.
+  Eigen::Vector2d normal2(double sigma) {
+    const double y = normal(sigma);
+    const double x = normal(sigma);
+    return {x, y};
+  }
+  /// x uniform in [x_lo, x_hi), y uniform in [y_lo, y_hi); y is drawn first.
+  Eigen::Vector2d uniform2(double x_lo, double x_hi, double y_lo, double y_hi) {
+    const double y = uniform(y_lo, y_hi);
+    const double x = uniform(x_lo, x_hi);
+    return {x, y};
+  }
 
  private:
   std::mt19937_64 engine_;

@@ -115,7 +115,11 @@ void SessionScheduler::workerLoop() {
       if (deferred_.empty()) {
         work_cv_.wait(lock);
       } else {
-        work_cv_.wait_until(lock, deferred_.begin()->first);
+        // A copy: wait_until reads its deadline again after waking, and while this thread
+        // waits (unlocked) another worker may release that deferred entry and free its node
+        // (ASan: heap-use-after-free in test_fleet_service).
+        const Clock::time_point deadline = deferred_.begin()->first;
+        work_cv_.wait_until(lock, deadline);
       }
     }
     if (ready_.empty()) {

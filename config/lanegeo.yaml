@@ -176,8 +176,9 @@ localizer:
     gnc_final_mu: 100.0                     # GNC-TLS μ where the schedule ends (then TLS itself)
     gnc_mu_factor: 1.4                      # μ ← μ · factor per outer iteration
     end_cauchy_scale_sigma: 3.0             # whitened units, Cauchy scale of marking-end landmarks (every preset); <= 0: none
-    max_iterations: 6                       # Ceres iterations per solve
-    max_solver_time_s: 0.0                  # s, Ceres time limit per solve; 0: none (max_iterations is the bound)
+    solver: dense_lm                        # dense_lm (ours: Levenberg-Marquardt on the window's dense normal equations, no allocation) | ceres (the previous solver)
+    max_iterations: 6                       # solver iterations (steps tried) per solve
+    max_solver_time_s: 0.0                  # s, time limit per solve; 0: none (max_iterations is the bound)
 
   # MarkingEndConfig: ends of paint (dashes, stop lines, lines at junction mouths) matched
   # to the map's free ends, point-to-point landmarks along the road (marking_ends.hpp)

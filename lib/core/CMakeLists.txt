@@ -10,6 +10,7 @@ add_library(lanegeo_core
   src/local_map.cpp
   src/marking_ends.cpp
   src/localizer.cpp
+  src/localizer_detections.cpp
   src/localizer_steps.cpp
   src/localizer_warm_start.cpp
   src/initial_pose.cpp
@@ -24,6 +25,7 @@ add_library(lanegeo_core
   src/residuals.cpp
   src/search_area.cpp
   src/window_graph.cpp
+  src/window_graph_dense.cpp
   src/window_graph_problem.cpp
   src/window_graph_robust.cpp
   src/window_normal_equations.cpp)

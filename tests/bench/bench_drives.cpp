@@ -6,8 +6,9 @@
 // frame in steady state (TRACKING, no re-acquisition scan, after the first 100 frames;
 // counting operator new, alloc_counter.cpp). The variants other than "current" run the
 // previous algorithms kept behind config flags, in the same run, for the ratio: "no_stop"
-// without DC-SAC's adaptive stop (dcsac.stop_confidence 0), "previous" also with one
-// residual block per landmark (graph.compress_line_landmarks false).
+// with the window solved by Ceres (graph.solver ceres), "no_stop" also without DC-SAC's
+// adaptive stop (dcsac.stop_confidence 0), "previous" also with one residual block per
+// landmark (graph.compress_line_landmarks false).
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
@@ -36,6 +37,9 @@ const bench::Drive& benchDrive(const std::string& name) {
 /// The config of a variant: "current" is the default full method.
 core::LocalizerConfig variantConfig(const std::string& variant) {
   core::LocalizerConfig c = core::presetConfig("self_tuning_cov");
+  if (variant == "ceres" || variant == "no_stop" || variant == "previous") {
+    c.graph.solver = core::WindowSolver::Ceres;  // a ceres::Problem built every solve
+  }
   if (variant == "no_stop" || variant == "previous") {
     c.dcsac.stop_confidence = 0.0;  // DC-SAC always scores max_hypotheses
   }
@@ -73,10 +77,11 @@ void BM_Drive(benchmark::State& state, const std::string& drive, const std::stri
   for (auto _ : state) {
     core::Localizer loc(variantConfig(variant), 1);
     loc.setMap(d.map);
+    core::Estimate e;
     for (std::size_t i = 0; i < d.frames.size(); ++i) {
       const std::uint64_t a0 = bench::threadAllocations();
       const double c0 = bench::threadCpuMs();
-      const core::Estimate e = loc.process(d.frames[i]);
+      loc.process(d.frames[i], e);  // one Estimate for the drive: its strings' capacity is kept
       const double c = bench::threadCpuMs() - c0;
       const auto allocs = static_cast<double>(bench::threadAllocations() - a0);
       cpu.push_back(c);
@@ -117,9 +122,20 @@ void BM_Drive(benchmark::State& state, const std::string& drive, const std::stri
   std::printf("  %-16s %9.3f %9.3f %9.3f   (%zu frames < 30 points)\n", "sparse (CPU)",
               bench::percentile(sparse_cpu, 0.5), bench::percentile(sparse_cpu, 0.99),
               bench::percentile(sparse_cpu, 1.0), sparse_cpu.size());
-  std::printf("  heap allocations per steady-state frame: mean %.1f, median %.0f, max %.0f (%zu frames)\n",
+  // Frames that allocated at all: buffers grow when a frame is larger than every earlier one
+  // (high-water marks), so they should thin out along the drive.
+  std::size_t allocating = 0, allocating_late = 0;
+  for (std::size_t k = 0; k < steady_allocs.size(); ++k) {
+    if (steady_allocs[k] <= 0.0) continue;
+    ++allocating;
+    if (2 * k >= steady_allocs.size()) ++allocating_late;
+  }
+  state.counters["steady_allocating_frames"] = static_cast<double>(allocating);
+  std::printf("  heap allocations per steady-state frame: mean %.2f, median %.0f, max %.0f (%zu frames); "
+              "frames that allocated: %zu, %zu of them in the second half\n",
               steady_allocs.empty() ? 0.0 : alloc_sum / static_cast<double>(steady_allocs.size()),
-              bench::percentile(steady_allocs, 0.5), bench::percentile(steady_allocs, 1.0), steady_allocs.size());
+              bench::percentile(steady_allocs, 0.5), bench::percentile(steady_allocs, 1.0), steady_allocs.size(),
+              allocating, allocating_late);
   std::fflush(stdout);
 }
 
@@ -127,6 +143,8 @@ void BM_Drive(benchmark::State& state, const std::string& drive, const std::stri
 
 #define LANEGEO_DRIVE_BENCH(tag, drive)                                                            \
   BENCHMARK_CAPTURE(BM_Drive, tag##_current, std::string(drive), std::string("current"))          \
+      ->Iterations(1)->Unit(benchmark::kMillisecond);                                              \
+  BENCHMARK_CAPTURE(BM_Drive, tag##_ceres, std::string(drive), std::string("ceres"))              \
       ->Iterations(1)->Unit(benchmark::kMillisecond);                                              \
   BENCHMARK_CAPTURE(BM_Drive, tag##_no_stop, std::string(drive), std::string("no_stop"))          \
       ->Iterations(1)->Unit(benchmark::kMillisecond);                                              \

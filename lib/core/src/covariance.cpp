@@ -6,8 +6,10 @@
 namespace lanegeo::core {
 
 void CorrectionWindow::push(const Pose2& correction, std::size_t window_frames) {
-  corrections_.push_back(correction);
-  while (corrections_.size() > std::max<std::size_t>(window_frames, 1)) corrections_.pop_front();
+  const std::size_t n = std::max<std::size_t>(window_frames, 1);
+  corrections_.reserve(n + 1);
+  corrections_.pushSlot() = correction;
+  while (corrections_.size() > n) corrections_.popFront();
 }
 
 Eigen::Matrix3d CorrectionWindow::covariance(const CovarianceConfig& config) const {

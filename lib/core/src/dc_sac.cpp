@@ -154,6 +154,8 @@ DcSacResult runDcSac(const std::vector<DalmrPoint>& det, const LocalMap& local,
                      const Pose2& predicted, const SearchArea& area, const DcSacConfig& cfg,
                      Xoshiro256ss& rng, DcSacWorkspace& ws) {
   DcSacResult result;
+  result.associations.swap(ws.result_assoc);  // the buffer of an earlier frame, if given back
+  result.associations.clear();
   const double tau = cfg.inlier_threshold_m;
   const double min_cos = associationMinAbsCos(cfg);
   if (det.empty() || local.empty()) return result;

@@ -30,23 +30,22 @@ bool DetectionHistory::isPriorJump(const Pose2& prior) const {
 void DetectionHistory::push(double stamp, const Pose2& prior, const Pose2& estimate,
                             const std::vector<DalmrPoint>& points) {
   if (isPriorJump(prior)) frames_.clear();
-  Entry e;
+  frames_.reserve(config_.max_frames + 1);
+  Entry& e = frames_.pushSlot();  // a reused slot: its points keep their capacity
   e.stamp = stamp;
   e.prior = prior;
   e.estimate = estimate;
   const std::size_t n = points.size();
   const std::size_t keep = std::min(n, config_.points_per_frame);
-  e.points.reserve(keep);
+  e.points.clear();
   for (std::size_t k = 0; k < keep; ++k) e.points.push_back(points[k * n / keep]);
-  frames_.push_back(std::move(e));
-  // Bounded: each pass removes one frame.
   while (frames_.size() > config_.max_frames ||
          (frames_.size() > 1 && stamp - frames_.front().stamp > config_.window_s))
-    frames_.pop_front();
+    frames_.popFront();
   double travel = travelM();  // each pass drops the oldest segment of the track
   while (frames_.size() > 1 && travel > config_.max_travel_m) {
     travel -= (frames_[1].estimate.translation() - frames_[0].estimate.translation()).norm();
-    frames_.pop_front();
+    frames_.popFront();
   }
 }
 
@@ -65,19 +64,27 @@ std::size_t DetectionHistory::points() const {
 
 std::vector<DalmrPoint> DetectionHistory::stacked(const Pose2& current, std::size_t max_points) const {
   std::vector<DalmrPoint> out;
+  appendStacked(current, max_points, out);
+  return out;
+}
+
+void DetectionHistory::appendStacked(const Pose2& current, std::size_t max_points,
+                                     std::vector<DalmrPoint>& out) const {
   const Pose2 inv = current.inverse();
-  for (auto it = frames_.rbegin(); it != frames_.rend(); ++it) {
-    const Pose2 rel = inv.compose(it->estimate);  // frame k -> current vehicle frame
+  std::size_t added = 0;
+  for (std::size_t k = frames_.size(); k-- > 0;) {  // newest first
+    const Entry& entry = frames_[k];
+    const Pose2 rel = inv.compose(entry.estimate);  // frame k -> current vehicle frame
     const Eigen::Matrix2d r = rel.rotation();
-    for (const DalmrPoint& p : it->points) {
-      if (out.size() >= max_points) return out;
+    for (const DalmrPoint& p : entry.points) {
+      if (added >= max_points) return;
       DalmrPoint q = p;
       q.position = rel.transform(p.position);
       q.tangent = r * p.tangent;
       out.push_back(q);
+      ++added;
     }
   }
-  return out;
 }
 
 void DetectionHistory::applyCorrection(const Pose2& correction) {

@@ -28,6 +28,21 @@ using KdTree = nanoflann::KDTreeSingleIndexAdaptor<
     nanoflann::L2_Simple_Adaptor<double, PointCloudAdaptor>, PointCloudAdaptor, 2, std::uint32_t>;
 }  // namespace
 
+/// nanoflann's radius result set appending the indices straight to the caller's vector, in
+/// the order the search finds them (as RadiusResultSet with its own pair vector did): no
+/// buffer of its own, so a query allocates nothing once `out` has the capacity.
+struct AppendResultSet {
+  double radius_sq;
+  std::vector<std::uint32_t>& out;
+  std::size_t size() const { return out.size(); }
+  static bool full() { return true; }
+  bool addPoint(double dist_sq, std::uint32_t index) {
+    if (dist_sq < radius_sq) out.push_back(index);
+    return true;
+  }
+  double worstDist() const { return radius_sq; }
+};
+
 struct LaneMap::Index {
   PointCloudAdaptor adaptor;
   std::unique_ptr<KdTree> tree;
@@ -152,12 +167,9 @@ std::size_t LaneMap::countPoints(const std::vector<MapMarking>& markings, const 
 void LaneMap::radiusQuery(const Eigen::Vector2d& centre, double radius_m,
                           std::vector<std::uint32_t>& out) const {
   if (points_.empty() || !(radius_m > 0.0) || !centre.allFinite()) return;
-  std::vector<std::pair<std::uint32_t, double>> hits;
-  nanoflann::RadiusResultSet<double, std::uint32_t> result(radius_m * radius_m, hits);
+  AppendResultSet result{radius_m * radius_m, out};
   const double query[2] = {centre.x(), centre.y()};
   index_->tree->findNeighbors(result, query, nanoflann::SearchParams(32, 0.0F, false));
-  out.reserve(out.size() + hits.size());
-  for (const auto& h : hits) out.push_back(h.first);
 }
 
 }  // namespace lanegeo::core

@@ -52,6 +52,20 @@ void Localizer::reset() {
 
 Estimate Localizer::process(const Frame& frame) noexcept {
   Estimate e;
+  process(frame, e);
+  return e;
+}
+
+void Localizer::process(const Frame& frame, Estimate& e) noexcept {
+  // A fresh Estimate that keeps the capacity of `e`'s reason and warnings (moved out and
+  // back: pointers, no copy), so that a caller reusing one Estimate allocates nothing.
+  std::string reason = std::move(e.reason);
+  std::vector<std::string> warnings = std::move(e.warnings);
+  e = Estimate{};
+  reason.clear();
+  warnings.clear();
+  e.reason = std::move(reason);
+  e.warnings = std::move(warnings);
   const auto t0 = Clock::now();
   try {
     e.stamp = frame.stamp;
@@ -71,7 +85,6 @@ Estimate Localizer::process(const Frame& frame) noexcept {
     e.reason = "internal error, track reset";
   }
   e.timings.total_ms = msSince(t0);
-  return e;
 }
 
 bool Localizer::validate(const Frame& f, Estimate& e) const {
@@ -104,44 +117,6 @@ bool Localizer::validate(const Frame& f, Estimate& e) const {
     return false;
   }
   return true;
-}
-
-Localizer::Detections Localizer::prepareDetections(const Frame& f, Estimate& e) const {
-  const InputConfig& in = config_.input;
-  const DalmrConfig dalmr = map_ ? map_->config().dalmr : config_.map.dalmr;
-  Detections d;
-  const double range2 = in.max_detection_range_m * in.max_detection_range_m;
-  for (std::size_t h = 0; h < f.markings.size(); ++h) {
-    if (h >= in.max_polylines_per_frame || d.points.size() >= in.max_points_per_frame) {
-      e.counts.dropped_polylines += f.markings.size() - h;
-      e.warnings.push_back("detection cap hit: " + std::to_string(f.markings.size() - h) +
-                           " polylines ignored (input.max_polylines_per_frame / max_points_per_frame)");
-      break;
-    }
-    Polyline2 in_range;
-    for (const Eigen::Vector2d& p : f.markings[h].points) {
-      if (p.allFinite() && p.squaredNorm() <= range2) in_range.push_back(p);
-      else ++e.counts.dropped_points;
-    }
-    CleanedPolyline clean = cleanPolyline(in_range, in.min_segment_m);
-    e.counts.dropped_points += clean.dropped_duplicates;
-    if (clean.points.size() < 2) {
-      ++e.counts.dropped_polylines;
-      continue;
-    }
-    const std::size_t room = std::min(in.max_points_per_polyline, in.max_points_per_frame - d.points.size());
-    const MarkingType type = in.use_marking_type ? f.markings[h].type : MarkingType::Unknown;
-    std::vector<DalmrPoint> pts =
-        dalmrPoints(clean.points, static_cast<std::uint32_t>(d.clean_polylines.size()), dalmr, room, type);
-    for (const DalmrPoint& p : pts) d.max_range_m = std::max(d.max_range_m, p.position.norm());
-    d.points.insert(d.points.end(), pts.begin(), pts.end());
-    d.clean_polylines.push_back(std::move(clean.points));
-    d.types.push_back(type);
-  }
-  if (e.counts.dropped_points > 0)
-    e.warnings.push_back(std::to_string(e.counts.dropped_points) +
-                         " detection points dropped (non-finite, duplicate or out of range)");
-  return d;
 }
 
 SearchArea Localizer::searchArea(double s) const {
@@ -192,18 +167,19 @@ void Localizer::processFrame(const Frame& f, Estimate& e) {
   }
   jump_frames_ = 0;
   e.frame_used = true;
-  Step s;
+  Step& s = beginStep();
   s.stamp = f.stamp;
   // 1 predict: x̄_i = x_{i-1} ⊕ Δx̂_{i-1,i}; the first frame starts from its prior.
   //   A given start (reinitialise): its pose, moved by the odometry since its instant.
   s.predicted = has_last_ ? last_estimate_.compose(last_prior_.between(f.prior)) : f.prior;
   if (has_initial_ && !initial_placed_) s.predicted = initial_.pose.compose(initial_.odometry.between(f.prior));
   // 2 DA-LMR of the detections (Eq. 6) and pseudo-entropy (Eq. 7)
-  s.det = prepareDetections(f, e);
+  prepareDetections(f, e, s.det);
   e.counts.detection_points = s.det.points.size();
   const auto t_entropy = Clock::now();
-  e.pseudo_entropy_per_m = pseudoEntropy(s.det.clean_polylines, config_.self_tuning.entropy,
-                                         config_.input.max_points_per_polyline);
+  e.pseudo_entropy_per_m = pseudoEntropy(s.det.clean_polylines, s.det.clean_polylines.size(),
+                                         config_.self_tuning.entropy, config_.input.max_points_per_polyline,
+                                         scratch_.entropy);
   e.timings.entropy_ms = msSince(t_entropy);
   // Self-tuning factor of Eq. 8: how informative the scene is. It scales Φ only with
   // self-tuning (searchArea), but the state machine's test of an informative scene
@@ -240,19 +216,37 @@ void Localizer::report(const Step& s, Estimate& e) {
     frames_since_attempt_ = config_.reacquisition.period_frames;  // first attempt at once
   }
   e.state = after;
-  std::string reason = e.status == FrameStatus::Ok ? "ok" : std::string(toString(e.status)) + ": predict-only";
+  // Built in e.reason itself (its capacity kept by process(frame, e)); the restart note of
+  // processFrame goes in front afterwards.
+  std::string& reason = e.reason;
+  reason.clear();
+  if (e.status == FrameStatus::Ok) {
+    reason += "ok";
+  } else {
+    reason += toString(e.status);
+    reason += ": predict-only";
+  }
   if (e.relocalized) reason += "; relocalised (window moved by a confident DC-SAC jump)";
-  if (e.reacquired || (after != TrackingState::Tracking && !reacquisition_note_.empty()))
-    reason += "; " + reacquisition_note_;
-  if (after != TrackingState::Tracking) reason += "; " + machine_.describe();
-  if (before != after) reason += std::string("; state ") + toString(before) + " -> " + toString(after);
+  if (e.reacquired || (after != TrackingState::Tracking && !reacquisition_note_.empty())) {
+    reason += "; ";
+    reason += reacquisition_note_;
+  }
+  if (after != TrackingState::Tracking) {
+    reason += "; ";
+    reason += machine_.describe();
+  }
+  if (before != after) {
+    reason += "; state ";
+    reason += toString(before);
+    reason += " -> ";
+    reason += toString(after);
+  }
   if (e.reinitialised)
     reason += "; re-initialised around the given pose (search ±" + std::to_string(initial_area_.x_m) + " m, ±" +
               std::to_string(initial_area_.y_m) + " m, ±" + std::to_string(initial_area_.yaw_rad) + " rad)";
   else if (has_initial_ && after == TrackingState::Initializing)
     reason += "; started from a given pose";
   if (after != TrackingState::Initializing) has_initial_ = false;  // the normal rules from here
-  e.reason = reason;
 }
 
 }  // namespace lanegeo::core

@@ -114,6 +114,8 @@ void validateGraph(const WindowGraphConfig& g) {
   require(std::isfinite(g.gnc_mu_factor) && g.gnc_mu_factor > 1.0, "graph.gnc_mu_factor", "must be > 1");
   require(std::isfinite(g.end_cauchy_scale_sigma), "graph.end_cauchy_scale_sigma",
           "must be finite (<= 0 disables it)");
+  require(g.solver == WindowSolver::DenseLm || g.solver == WindowSolver::Ceres, "graph.solver",
+          "must be dense_lm or ceres");
   require(g.max_iterations >= 1, "graph.max_iterations", "must be >= 1");
   require(finiteNonNeg(g.max_solver_time_s), "graph.max_solver_time_s", "must be >= 0 (0: no limit)");
 }

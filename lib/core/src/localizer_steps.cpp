@@ -81,11 +81,11 @@ void Localizer::associate(Step& s, Estimate& e) {
   }
   // Multi-frame association: a sparse frame searches with the stacked submap.
   const DetectionHistoryConfig& hc = config_.history;
-  std::vector<DalmrPoint> submap;
+  std::vector<DalmrPoint>& submap = scratch_.submap;  // capacity kept between frames
+  submap.clear();
   if (hc.multi_frame_association && det.points.size() < hc.sparse_below_points && history_.frames() > 0) {
-    submap = det.points;
-    const std::vector<DalmrPoint> older = history_.stacked(s.predicted, hc.max_submap_points);
-    submap.insert(submap.end(), older.begin(), older.end());
+    submap.assign(det.points.begin(), det.points.end());
+    history_.appendStacked(s.predicted, hc.max_submap_points, submap);
     submap.resize(std::min(submap.size(), hc.max_submap_points));
     e.counts.submap_points = submap.size();
   }
@@ -106,12 +106,18 @@ void Localizer::associate(Step& s, Estimate& e) {
     return;
   }
   DcSacResult r = runDcSac(search_points, local_map_, s.predicted, a, config_.dcsac, rng_, dcsac_workspace_);
+  // The associations' buffer goes back to the workspace when this frame is done with it.
+  struct GiveBack {
+    std::vector<Association>& from;
+    std::vector<Association>& to;
+    ~GiveBack() { to.swap(from); }
+  } give_back{r.associations, dcsac_workspace_.result_assoc};
   e.timings.dcsac_search_ms = r.search_ms;
   e.timings.dcsac_refit_ms = r.refit_ms;
   if (!submap.empty()) {  // the frame's own points under the submap's ΔT*
     double score = 1.0;
-    r.associations = associateNearest(det.points, local_map_, s.predicted.compose(r.correction), tau, &score,
-                                      associationMinAbsCos(config_.dcsac));
+    associateNearest(det.points, local_map_, s.predicted.compose(r.correction), tau, &score,
+                     associationMinAbsCos(config_.dcsac), r.associations);
     r.inliers = r.associations.size();
   }
   e.correction = r.correction;
@@ -162,10 +168,12 @@ void Localizer::addLandmarks(const DcSacResult& r, Step& s, Estimate& e) {
     s.landmarks.push_back(lm);
   }
   // Marking ends matched at the DC-SAC pose: point-to-point (marking_ends.hpp)
-  const std::vector<MarkingEnd> ends = detectedEnds(s.det.clean_polylines, s.det.types, config_.ends);
+  Scratch& sc = scratch_;
+  detectedEnds(s.det.clean_polylines, s.det.types, config_.ends, sc.ends, sc.detected_ends);
+  matchEnds(sc.detected_ends, s.initial, *map_, config_.ends, sc.ends, sc.end_matches);
   const double end_var = config_.ends.position_sigma_m * config_.ends.position_sigma_m;
   end_runs_.beginFrame(s.stamp);
-  for (const EndMatch& m : matchEnds(ends, s.initial, *map_, config_.ends)) {
+  for (const EndMatch& m : sc.end_matches) {
     GraphLandmark lm;
     lm.detection = m.detection;
     lm.landmark = m.landmark;
@@ -194,7 +202,7 @@ void Localizer::relocalizeIfConfident(const DcSacResult& r, Step& s, Estimate& e
 void Localizer::solveWindow(const Frame& f, Step& s, Estimate& e) {
   const auto t = Clock::now();
   e.predict_only = s.landmarks.empty();
-  graph_.addFrame(f.stamp, f.prior, s.initial, std::move(s.landmarks));
+  graph_.addFrame(f.stamp, f.prior, s.initial, s.landmarks);
   if (has_initial_ && !initial_placed_) {  // a given start: the gauge at its pose and covariance
     graph_.setGaugePrior(s.predicted, initial_.covariance);
     initial_placed_ = true;

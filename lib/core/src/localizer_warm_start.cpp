@@ -30,7 +30,8 @@ TrackSnapshot Localizer::snapshot() const {
   s.odometry = last_prior_;
   s.covariance = graph_.size() > 0 ? graph_.newestCovariance() : Eigen::Matrix3d::Identity();
   s.state = machine_.state();
-  s.corrections.assign(corrections_.corrections().begin(), corrections_.corrections().end());
+  s.corrections.clear();
+  for (const Pose2& c : corrections_.corrections()) s.corrections.push_back(c);
   return s;
 }
 

@@ -11,14 +11,7 @@ namespace lanegeo::core {
 
 namespace {
 
-/// One end of any detection polyline (also short, untyped or cut ones: an occlusion can leave
-/// such a piece across the gap).
-struct RawEnd {
-  Eigen::Vector2d position;
-  Eigen::Vector2d outward;
-  std::size_t polyline = 0;
-  std::size_t used = kNoFacingEnd;  // index in the returned ends, or none
-};
+using RawEnd = EndScratch::RawEnd;
 
 double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
   return a.x() * b.y() - a.y() * b.x();
@@ -47,8 +40,18 @@ std::size_t facingRawEnd(const std::vector<RawEnd>& raw, std::size_t e, const Ma
 std::vector<MarkingEnd> detectedEnds(const std::vector<Polyline2>& polylines,
                                      const std::vector<MarkingType>& types,
                                      const MarkingEndConfig& config) {
-  std::vector<MarkingEnd> ends;
-  if (!config.enabled) return ends;
+  EndScratch scratch;
+  std::vector<MarkingEnd> out;
+  detectedEnds(polylines, types, config, scratch, out);
+  return out;
+}
+
+void detectedEnds(const std::vector<Polyline2>& polylines, const std::vector<MarkingType>& types,
+                  const MarkingEndConfig& config, EndScratch& scratch, std::vector<MarkingEnd>& kept) {
+  kept.clear();
+  std::vector<MarkingEnd>& ends = scratch.ends;
+  ends.clear();
+  if (!config.enabled) return;
   double min_x = std::numeric_limits<double>::infinity(), max_x = -min_x, max_abs_y = 0.0;
   for (const Polyline2& line : polylines) {
     for (const Eigen::Vector2d& p : line) {
@@ -62,7 +65,8 @@ std::vector<MarkingEnd> detectedEnds(const std::vector<Polyline2>& polylines,
     return p.x() > min_x + m && p.x() < max_x - m && std::abs(p.y()) < max_abs_y - m;
   };
   // 1 the ends of every polyline; those of long enough, typed lines inside the view are used
-  std::vector<RawEnd> raw;
+  std::vector<RawEnd>& raw = scratch.raw;
+  raw.clear();
   for (std::size_t h = 0; h < polylines.size(); ++h) {
     const Polyline2& line = polylines[h];
     if (line.size() < 2) continue;
@@ -82,7 +86,8 @@ std::vector<MarkingEnd> detectedEnds(const std::vector<Polyline2>& polylines,
   }
   // 2 an end facing a continuation of its line is kept only with a used partner (to be
   //   checked against the map's gap by matchEnds); facing an unusable piece: dropped
-  std::vector<bool> keep(ends.size(), true);
+  std::vector<bool>& keep = scratch.flags_a;
+  keep.assign(ends.size(), true);
   for (std::size_t e = 0; e < raw.size(); ++e) {
     if (raw[e].used == kNoFacingEnd) continue;
     const std::size_t f = facingRawEnd(raw, e, config);
@@ -91,8 +96,8 @@ std::vector<MarkingEnd> detectedEnds(const std::vector<Polyline2>& polylines,
     else ends[raw[e].used].facing = raw[f].used;
   }
   // 3 compact, renumbering the partners
-  std::vector<std::size_t> new_index(ends.size(), kNoFacingEnd);
-  std::vector<MarkingEnd> kept;
+  std::vector<std::size_t>& new_index = scratch.new_index;
+  new_index.assign(ends.size(), kNoFacingEnd);
   for (std::size_t e = 0; e < ends.size(); ++e) {
     if (!keep[e]) continue;
     new_index[e] = kept.size();
@@ -100,20 +105,29 @@ std::vector<MarkingEnd> detectedEnds(const std::vector<Polyline2>& polylines,
   }
   for (MarkingEnd& e : kept)
     if (e.facing != kNoFacingEnd) e.facing = new_index[e.facing];
-  return kept;
 }
 
 std::vector<EndMatch> matchEnds(const std::vector<MarkingEnd>& ends, const Pose2& pose,
                                 const LaneMap& map, const MarkingEndConfig& config) {
-  std::vector<EndMatch> matches;
-  if (!config.enabled || map.empty()) return matches;
+  EndScratch scratch;
+  std::vector<EndMatch> out;
+  matchEnds(ends, pose, map, config, scratch, out);
+  return out;
+}
+
+void matchEnds(const std::vector<MarkingEnd>& ends, const Pose2& pose, const LaneMap& map,
+               const MarkingEndConfig& config, EndScratch& scratch, std::vector<EndMatch>& matches) {
+  matches.clear();
+  if (!config.enabled || map.empty()) return;
   const Eigen::Matrix2d rot = pose.rotation();
   const double query_radius = config.match_radius_m + map.config().dalmr.resample_step_m;
-  std::vector<std::uint32_t> near;
-  std::vector<std::uint32_t> markings;
+  std::vector<std::uint32_t>& near = scratch.near;
+  std::vector<std::uint32_t>& markings = scratch.markings;
   // 1 every end's nearest unambiguous free map end
-  std::vector<bool> found(ends.size(), false);
-  std::vector<Eigen::Vector2d> landmark(ends.size(), Eigen::Vector2d::Zero());
+  std::vector<bool>& found = scratch.flags_a;
+  found.assign(ends.size(), false);
+  std::vector<Eigen::Vector2d>& landmark = scratch.landmarks;
+  landmark.assign(ends.size(), Eigen::Vector2d::Zero());
   for (std::size_t e = 0; e < ends.size(); ++e) {
     const MarkingEnd& end = ends[e];
     const Eigen::Vector2d p = pose.transform(end.position);
@@ -144,7 +158,8 @@ std::vector<EndMatch> matchEnds(const std::vector<MarkingEnd>& ends, const Pose2
   }
   // 2 facing ends (an occlusion or a real gap between two pieces of one line): both matched
   //   and the map's gap as long as the detected one, else neither is used
-  std::vector<bool> use = found;
+  std::vector<bool>& use = scratch.flags_b;
+  use = found;
   for (std::size_t e = 0; e < ends.size(); ++e) {
     const std::size_t f = ends[e].facing;
     if (f == kNoFacingEnd || f >= ends.size()) continue;
@@ -155,7 +170,6 @@ std::vector<EndMatch> matchEnds(const std::vector<MarkingEnd>& ends, const Pose2
   // 3 in the order of `ends`, at most max_per_frame
   for (std::size_t e = 0; e < ends.size() && matches.size() < config.max_per_frame; ++e)
     if (use[e]) matches.push_back({ends[e].position, landmark[e]});
-  return matches;
 }
 
 }  // namespace lanegeo::core

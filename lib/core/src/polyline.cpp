@@ -8,18 +8,27 @@ namespace lanegeo::core {
 CleanedPolyline cleanPolyline(const Polyline2& in, double min_segment_m) {
   CleanedPolyline out;
   out.points.reserve(in.size());
+  const CleanedPolyline dropped = cleanPolylineInto(in, min_segment_m, out.points);
+  out.dropped_non_finite = dropped.dropped_non_finite;
+  out.dropped_duplicates = dropped.dropped_duplicates;
+  return out;
+}
+
+CleanedPolyline cleanPolylineInto(const Polyline2& in, double min_segment_m, Polyline2& out) {
+  CleanedPolyline dropped;
+  out.clear();
   for (const Eigen::Vector2d& p : in) {
     if (!p.allFinite()) {
-      ++out.dropped_non_finite;
+      ++dropped.dropped_non_finite;
       continue;
     }
-    if (!out.points.empty() && (p - out.points.back()).norm() < min_segment_m) {
-      ++out.dropped_duplicates;
+    if (!out.empty() && (p - out.back()).norm() < min_segment_m) {
+      ++dropped.dropped_duplicates;
       continue;
     }
-    out.points.push_back(p);
+    out.push_back(p);
   }
-  return out;
+  return dropped;
 }
 
 double polylineLength(const Polyline2& points) {
@@ -30,9 +39,15 @@ double polylineLength(const Polyline2& points) {
 
 Polyline2 resamplePolyline(const Polyline2& points, double step_m, std::size_t max_points) {
   Polyline2 out;
-  if (points.empty() || max_points == 0 || !(step_m > 0.0)) return out;
+  resamplePolylineInto(points, step_m, max_points, out);
+  return out;
+}
+
+void resamplePolylineInto(const Polyline2& points, double step_m, std::size_t max_points, Polyline2& out) {
+  out.clear();
+  if (points.empty() || max_points == 0 || !(step_m > 0.0)) return;
   out.push_back(points.front());
-  if (points.size() == 1) return out;
+  if (points.size() == 1) return;
   double next_s = step_m;  // arc length of the next sample
   double seg_start_s = 0.0;
   for (std::size_t i = 1; i < points.size() && out.size() < max_points; ++i) {
@@ -49,11 +64,11 @@ Polyline2 resamplePolyline(const Polyline2& points, double step_m, std::size_t m
   }
   const double remainder = seg_start_s - (next_s - step_m);
   if (out.size() < max_points && remainder > 0.5 * step_m) out.push_back(points.back());
-  return out;
 }
 
-std::vector<double> signedDeltaAngles(const Polyline2& points) {
-  std::vector<double> out(points.size(), 0.0);
+namespace {
+void signedDeltaAnglesInto(const Polyline2& points, std::vector<double>& out) {
+  out.assign(points.size(), 0.0);
   for (std::size_t l = 1; l + 1 < points.size(); ++l) {
     const Eigen::Vector2d in = points[l] - points[l - 1];
     const Eigen::Vector2d outgoing = points[l + 1] - points[l];
@@ -62,12 +77,23 @@ std::vector<double> signedDeltaAngles(const Polyline2& points) {
     const double dot = in.dot(outgoing);
     out[l] = (cross == 0.0 && dot == 0.0) ? 0.0 : normalizeAngle(std::atan2(cross, dot));
   }
+}
+}  // namespace
+
+std::vector<double> signedDeltaAngles(const Polyline2& points) {
+  std::vector<double> out;
+  signedDeltaAnglesInto(points, out);
   return out;
 }
 
-std::vector<double> absoluteDeltaAngles(const Polyline2& points) {
-  std::vector<double> out = signedDeltaAngles(points);
+void absoluteDeltaAnglesInto(const Polyline2& points, std::vector<double>& out) {
+  signedDeltaAnglesInto(points, out);
   for (double& a : out) a = std::abs(a);
+}
+
+std::vector<double> absoluteDeltaAngles(const Polyline2& points) {
+  std::vector<double> out;
+  absoluteDeltaAnglesInto(points, out);
   return out;
 }
 

@@ -20,18 +20,33 @@ std::uint64_t keyOf(const Eigen::Vector2d& p) {
 }  // namespace
 
 void RepeatedObservations::beginFrame(double stamp) {
-  for (auto it = runs_.begin(); it != runs_.end();) {
-    if (!(stamp - it->second.last_stamp <= memory_s_)) it = runs_.erase(it);
-    else ++it;
+  // Forgets the runs not seen within memory_s (swap-remove: the order carries no meaning).
+  for (std::size_t k = 0; k < runs_.size();) {
+    if (!(stamp - runs_[k].last_stamp <= memory_s_)) {
+      runs_[k] = runs_.back();
+      runs_.pop_back();
+    } else {
+      ++k;
+    }
   }
 }
 
 std::size_t RepeatedObservations::observe(const Eigen::Vector2d& position, double stamp) {
-  Run& r = runs_[keyOf(position)];
-  if (r.frames > 0 && !(stamp - r.last_stamp <= memory_s_)) r.frames = 0;
-  ++r.frames;
-  r.last_stamp = stamp;
-  return r.frames;
+  const std::uint64_t key = keyOf(position);
+  Run* r = nullptr;
+  for (Run& run : runs_)  // the features seen within memory_s: tens, a linear scan
+    if (run.key == key) {
+      r = &run;
+      break;
+    }
+  if (r == nullptr) {
+    runs_.push_back({key, 0, stamp});  // capacity kept: no allocation once it has grown
+    r = &runs_.back();
+  }
+  if (r->frames > 0 && !(stamp - r->last_stamp <= memory_s_)) r->frames = 0;
+  ++r->frames;
+  r->last_stamp = stamp;
+  return r->frames;
 }
 
 }  // namespace lanegeo::core

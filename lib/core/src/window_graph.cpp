@@ -33,12 +33,7 @@ Pose2 WindowGraph::pose(std::size_t k) const { return fromVector(frames_[k].x); 
 Pose2 WindowGraph::newestPose() const { return frames_.empty() ? Pose2{} : pose(frames_.size() - 1); }
 
 void WindowGraph::addFrame(double stamp, const Pose2& odometry, const Pose2& initial_estimate,
-                           std::vector<GraphLandmark> landmarks) {
-  Frame f;
-  f.stamp = stamp;
-  f.odometry = odometry;
-  f.x = toVector(initial_estimate);
-  f.landmarks = std::move(landmarks);
+                           const std::vector<GraphLandmark>& landmarks) {
   if (frames_.empty()) {
     // Gauge: the first pose is anchored at its odometry pose with the odometry's global
     // uncertainty; landmarks take over as soon as they are associated.
@@ -47,12 +42,20 @@ void WindowGraph::addFrame(double stamp, const Pose2& odometry, const Pose2& ini
                                   1.0 / std::pow(config_.initial_sigma_xy_m, 2),
                                   1.0 / std::pow(config_.initial_sigma_yaw_rad, 2))
                       .asDiagonal();
-  } else {
-    // Keep θ continuous with the previous estimate so that differences never wrap.
-    f.x.z() = frames_.back().x.z() + normalizeAngle(f.x.z() - frames_.back().x.z());
   }
-  frames_.push_back(std::move(f));
   const std::size_t n = std::max<std::size_t>(config_.window_frames, 2);
+  frames_.reserve(n + 1);
+  const double previous_yaw = frames_.empty() ? 0.0 : frames_.back().x.z();
+  // A reused slot (SlotRing): every field is set here; the landmarks' vector keeps its
+  // capacity, so a full window adds a frame without allocating.
+  Frame& f = frames_.pushSlot();
+  f.stamp = stamp;
+  f.odometry = odometry;
+  f.x = toVector(initial_estimate);
+  f.landmarks.assign(landmarks.begin(), landmarks.end());
+  f.blocks = Blocks{};
+  // Keep θ continuous with the previous estimate so that differences never wrap.
+  if (frames_.size() > 1) f.x.z() = previous_yaw + normalizeAngle(f.x.z() - previous_yaw);
   while (frames_.size() > n) marginalizeOldest();  // bounded: one pass per excess frame
 }
 
@@ -85,7 +88,7 @@ void WindowGraph::marginalizeOldest() {
   } else {  // numerically broken: keep the old information on the new oldest pose
     prior_mean_ = x2;
   }
-  frames_.pop_front();
+  frames_.popFront();
 }
 
 GraphSolveSummary WindowGraph::solve() {
@@ -112,27 +115,18 @@ void WindowGraph::updateCovariance() {
   // reporting covariances of the landmarks (GraphLandmark::reported_extra_variance_m2).
   const auto n = static_cast<Eigen::Index>(frames_.size());
   detail::NormalEquations ne(n, scratch_h_, nullptr);
-  ne.addPosePrior(0, prior_mean_, prior_info_, frames_[0].x);
-  const Eigen::Matrix3d abs_info = detail::absolutePriorInfo(config_);
-  for (Eigen::Index k = 0; k < n; ++k) {
-    const Frame& f = frames_[static_cast<std::size_t>(k)];
-    ne.addPosePrior(k, toVector(f.odometry), abs_info, f.x);
-    detail::addLandmarks(ne, k, f.landmarks, config_, true, f.x);
-    if (k + 1 >= n) continue;
-    const Frame& g = frames_[static_cast<std::size_t>(k + 1)];
-    detail::addOdometry(ne, k, detail::odometryFactor(f.odometry, g.odometry, config_), f.x, g.x);
-    if (k + 2 >= n) continue;
-    const Frame& h = frames_[static_cast<std::size_t>(k + 2)];
-    if (const auto m = detail::motionFactor(f.stamp, g.stamp, h.stamp, config_))
-      detail::addMotionPrior(ne, k, *m, f.x, g.x, h.x);
-  }
+  accumulateWindow(ne, true);
   Eigen::MatrixXd& h = scratch_h_;
   h.diagonal().array() += 1e-12;
-  // Only the newest pose's block of H⁻¹: the last three columns of the identity.
-  Eigen::MatrixXd e = Eigen::MatrixXd::Zero(3 * n, 3);
-  e.bottomRows<3>().setIdentity();
-  const Eigen::MatrixXd cols = h.ldlt().solve(e);
-  const Eigen::Matrix3d c = cols.bottomRows<3>();
+  // Only the newest pose's block of H⁻¹: the last three columns of the identity (buffers
+  // kept between frames: no allocation while the window's size stays).
+  DenseScratch& d = dense_;
+  d.rhs.setZero(3 * n, 3);
+  d.rhs.bottomRows<3>().setIdentity();
+  d.ldlt.compute(h);
+  d.cols = d.rhs;
+  d.ldlt.solveInPlace(d.cols);
+  const Eigen::Matrix3d c = d.cols.bottomRows<3>();
   if (c.allFinite()) newest_covariance_ = 0.5 * (c + c.transpose());
 }
 

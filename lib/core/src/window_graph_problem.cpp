@@ -1,4 +1,5 @@
-// WindowGraph's Ceres problem and its solve (window_graph.hpp). The problem is built anew
+// WindowGraph's Ceres problem and its solve (window_graph.hpp, graph.solver ceres: the
+// previous solver, kept for the benchmark's ratio). The problem is built anew
 // for every solve, from blocks each frame keeps while it is in the window (Frame::Blocks):
 // its factors do not change once the frame is added, only the poses they act on.
 #include <ceres/ceres.h>
@@ -86,7 +87,7 @@ void WindowGraph::addWindowFactors(ceres::Problem& problem) {
   }
 }
 
-double WindowGraph::solveOnce(int* iterations, bool* usable) {
+double WindowGraph::solveCeres(int* iterations, bool* usable) {
   std::size_t landmarks = 0;
   for (const Frame& f : frames_) landmarks += f.landmarks.size();
   losses_.losses.clear();

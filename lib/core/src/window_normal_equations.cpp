@@ -31,10 +31,11 @@ void differentiate(const F& f, const std::array<const Eigen::Vector3d*, NB>& x,
 
 }  // namespace
 
-NormalEquations::NormalEquations(Eigen::Index blocks, Eigen::MatrixXd& h, Eigen::VectorXd* b)
-    : h_(h), b_(b) {
+NormalEquations::NormalEquations(Eigen::Index blocks, Eigen::MatrixXd& h, Eigen::VectorXd* b, double* cost)
+    : h_(h), b_(b), cost_(cost) {
   h_.setZero(3 * blocks, 3 * blocks);
   if (b_ != nullptr) b_->setZero(3 * blocks);
+  if (cost_ != nullptr) *cost_ = 0.0;
 }
 
 template <int R, int NB>
@@ -42,10 +43,12 @@ void NormalEquations::add(const Eigen::Matrix<double, R, 1>& r, const Eigen::Mat
                           const std::array<Eigen::Index, NB>& blocks, const ceres::LossFunction* loss) {
   Eigen::Matrix<double, R, 1> rc = r;
   Eigen::Matrix<double, R, 3 * NB> jc = j;
+  if (loss == nullptr && cost_ != nullptr) *cost_ += 0.5 * r.squaredNorm();
   if (loss != nullptr) {
     const double s = r.squaredNorm();
     double rho[3];
     loss->Evaluate(s, rho);
+    if (cost_ != nullptr) *cost_ += 0.5 * rho[0];
     const double sqrt_rho1 = std::sqrt(std::max(rho[1], 0.0));
     if (s > 0.0 && rho[2] > 0.0 && rho[1] > 0.0) {  // Triggs' correction (header)
       const double alpha = 1.0 - std::sqrt(std::max(1.0 + 2.0 * s * rho[2] / rho[1], 0.0));
@@ -72,10 +75,11 @@ void NormalEquations::addPosePrior(Eigen::Index block, const Eigen::Vector3d& me
   // PosePriorResidual: J = L (the wrapped yaw difference has derivative 1), so JᵀJ = LᵀL = Λ.
   const Eigen::Matrix3d sym = 0.5 * (info + info.transpose());
   h_.block<3, 3>(3 * block, 3 * block) += sym;
-  if (b_ == nullptr) return;
+  if (b_ == nullptr && cost_ == nullptr) return;
   const double dyaw = std::atan2(std::sin(x.z() - mean.z()), std::cos(x.z() - mean.z()));
   const Eigen::Vector3d e(x.x() - mean.x(), x.y() - mean.y(), dyaw);
-  b_->segment<3>(3 * block) += sym * e;
+  if (b_ != nullptr) b_->segment<3>(3 * block) += sym * e;
+  if (cost_ != nullptr) *cost_ += 0.5 * e.dot(sym * e);
 }
 
 LandmarkLoss::LandmarkLoss(const GraphLandmark& lm, const WindowGraphConfig& c) {

@@ -6,7 +6,8 @@
 // Ceres applies them when it evaluates a problem (Triggs' correction: the whitened residual
 // r and Jacobian J of a block with s = ‖r‖² become √ρ'·r / (1 - α) and √ρ'·(I - α r rᵀ / s)·J
 // with α = 1 - √(1 + 2 s ρ'' / ρ'), and plainly √ρ'·r, √ρ'·J where ρ'' ≤ 0), so H and b are
-// those of Problem::Evaluate up to rounding. Internal to lib/core.
+// those of Problem::Evaluate up to rounding; so is the cost. The window's own solver
+// (window_graph_dense.cpp) iterates on them. Internal to lib/core.
 #pragma once
 
 #include <ceres/ceres.h>
@@ -24,8 +25,9 @@ namespace lanegeo::core::detail {
 /// buffers (kept between uses: no allocation while n stays the same).
 class NormalEquations {
  public:
-  /// Zeroes h (3n × 3n) and, when `b` is given, b (3n).
-  NormalEquations(Eigen::Index blocks, Eigen::MatrixXd& h, Eigen::VectorXd* b);
+  /// Zeroes h (3n × 3n) and, when `b` is given, b (3n); when `cost` is given, it is set to
+  /// the cost ½ Σ ρ(‖r‖²) of what is added (½ ‖r‖² without a loss), as Ceres defines it.
+  NormalEquations(Eigen::Index blocks, Eigen::MatrixXd& h, Eigen::VectorXd* b, double* cost = nullptr);
 
   /// A block of R whitened residuals over the pose blocks `blocks` (Jacobian R × 3·NB),
   /// with `loss` (nullptr: none) applied.
@@ -39,6 +41,7 @@ class NormalEquations {
  private:
   Eigen::MatrixXd& h_;
   Eigen::VectorXd* b_;
+  double* cost_;
 };
 
 /// Eq. 1 of a frame's landmarks in pose block `block` at x, each with its loss;

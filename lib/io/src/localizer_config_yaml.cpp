@@ -43,6 +43,12 @@ T parseValue(const YAML::Node& n) {
       if (it == names.end())
         throw std::invalid_argument(expected("none, huber, dcs, gnc_tls or convex_relaxation"));
       return it->second;
+    } else if constexpr (std::is_same_v<T, core::WindowSolver>) {
+      static const std::map<std::string, core::WindowSolver> names = {
+          {"dense_lm", core::WindowSolver::DenseLm}, {"ceres", core::WindowSolver::Ceres}};
+      const auto it = names.find(n.Scalar());
+      if (it == names.end()) throw std::invalid_argument(expected("dense_lm or ceres"));
+      return it->second;
     } else {
       static_assert(std::is_integral_v<T>);
       const std::string& s = n.Scalar();

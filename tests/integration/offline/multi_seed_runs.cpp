@@ -83,7 +83,7 @@ std::string mapPathOf(const DriveCase& drive) {
 core::LocalizerConfig loadIndependentConfig(const std::string& preset) {
   core::LocalizerConfig c = core::presetConfig(preset);
   c.dcsac.time_budget_ms = 1e9;       // DC-SAC stops at max_hypotheses
-  c.graph.max_solver_time_s = 1e6;     // Ceres stops at max_iterations
+  c.graph.max_solver_time_s = 1e6;     // the window solver stops at max_iterations
   return c;
 }
 

@@ -20,9 +20,9 @@
 
 #include <Eigen/Core>
 #include <cstddef>
-#include <deque>
 
 #include "lanegeo/core/se2.hpp"
+#include "lanegeo/core/slot_ring.hpp"
 
 namespace lanegeo::core {
 
@@ -47,12 +47,12 @@ class CorrectionWindow {
   void push(const Pose2& correction, std::size_t window_frames);
   void clear() { corrections_.clear(); }
   std::size_t size() const { return corrections_.size(); }
-  const std::deque<Pose2>& corrections() const { return corrections_; }  // oldest first
+  const SlotRing<Pose2>& corrections() const { return corrections_; }  // oldest first
   /// Eq. 9 with floor and fill value as described above (sensor frame, x y θ order).
   Eigen::Matrix3d covariance(const CovarianceConfig& config) const;
 
  private:
-  std::deque<Pose2> corrections_;
+  SlotRing<Pose2> corrections_;  // no allocation per push once full
 };
 
 /// Eq. 11 at detection d (sensor frame, m) and yaw θ (rad).

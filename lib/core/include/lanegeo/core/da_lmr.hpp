@@ -43,6 +43,18 @@ std::vector<DalmrPoint> dalmrPoints(const Polyline2& clean_points, std::uint32_t
                                     const DalmrConfig& config, std::size_t max_points,
                                     MarkingType type = MarkingType::Unknown);
 
+/// Buffers of appendDalmrPoints, kept by the caller between frames.
+struct DalmrScratch {
+  Polyline2 resampled;
+  std::vector<double> delta;
+};
+
+/// dalmrPoints appended to `out`, through `scratch`: no allocation once the buffers are
+/// large enough.
+void appendDalmrPoints(const Polyline2& clean_points, std::uint32_t polyline_index, const DalmrConfig& config,
+                       std::size_t max_points, MarkingType type, DalmrScratch& scratch,
+                       std::vector<DalmrPoint>& out);
+
 /// Squared distance between two DA-LMR points in the 3-D space of Eq. 6 (m²).
 inline double dalmrDistanceSquared(const Eigen::Vector2d& a, double a_w, const Eigen::Vector2d& b,
                                    double b_w) {

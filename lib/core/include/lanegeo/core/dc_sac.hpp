@@ -97,6 +97,9 @@ struct DcSacResult {
 struct DcSacWorkspace {
   std::vector<std::uint32_t> subset, cand_a, cand_b, compatible;
   std::vector<Association> refit_assoc;
+  // The buffer the next result's associations take (a caller that is done with a result may
+  // swap its associations back here: the Localizer does).
+  std::vector<Association> result_assoc;
 };
 
 /// `detections`: DA-LMR points in the vehicle frame. `rng`: the caller's seeded engine.

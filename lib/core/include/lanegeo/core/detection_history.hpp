@@ -14,11 +14,11 @@
 #pragma once
 
 #include <cstddef>
-#include <deque>
 #include <vector>
 
 #include "lanegeo/core/da_lmr.hpp"
 #include "lanegeo/core/se2.hpp"
+#include "lanegeo/core/slot_ring.hpp"
 
 namespace lanegeo::core {
 
@@ -50,6 +50,9 @@ class DetectionHistory {
   /// All kept points in the frame of `current` (world pose), newest frame first, at most
   /// max_points (older frames are cut first).
   std::vector<DalmrPoint> stacked(const Pose2& current, std::size_t max_points) const;
+  /// stacked() appended to `out` (at most max_points of them): no allocation once `out`
+  /// has the capacity.
+  void appendStacked(const Pose2& current, std::size_t max_points, std::vector<DalmrPoint>& out) const;
   /// Moves every stored estimate by the world transform `correction` (left composition).
   void applyCorrection(const Pose2& correction);
   /// The prior of the newest frame would be `prior`: is that a jump (see push)?
@@ -69,7 +72,7 @@ class DetectionHistory {
     std::vector<DalmrPoint> points;
   };
   DetectionHistoryConfig config_;
-  std::deque<Entry> frames_;  // oldest first
+  SlotRing<Entry> frames_;  // oldest first; slots reused
 };
 
 }  // namespace lanegeo::core

@@ -54,6 +54,8 @@
 #include "lanegeo/core/local_map.hpp"
 #include "lanegeo/core/localizer_config.hpp"
 #include "lanegeo/core/marking.hpp"
+#include "lanegeo/core/marking_ends.hpp"
+#include "lanegeo/core/pseudo_entropy.hpp"
 #include "lanegeo/core/random.hpp"
 #include "lanegeo/core/track_snapshot.hpp"
 #include "lanegeo/core/tracking_state.hpp"
@@ -77,6 +79,9 @@ class Localizer {
   }
   /// Never throws; every problem is reported in the Estimate.
   Estimate process(const Frame& frame) noexcept;
+  /// The same into `out`, whose strings' capacity is reused: with one Estimate kept by the
+  /// caller, a frame in steady state allocates nothing (process(frame) returns a new one).
+  void process(const Frame& frame, Estimate& out) noexcept;
   /// Forgets the track (window, Ψ window, history, state) and re-seeds the random engine.
   void reset();
   /// The track as another Localizer can continue it (warmStart); `valid` once a frame was
@@ -123,6 +128,21 @@ class Localizer {
     Pose2 initial;         // x̄ ⊕ ΔT*: the new pose's initial estimate
     std::vector<GraphLandmark> landmarks;
   };
+  // The buffers of a frame in flight, kept between frames so that a frame in steady state
+  // allocates nothing: the Step itself (its vectors cleared, not freed), the clean
+  // polylines' buffers not in use, and the scratch of the steps.
+  struct Scratch {
+    Step step;
+    std::vector<Polyline2> polyline_pool;
+    Polyline2 in_range;
+    DalmrScratch dalmr;
+    PseudoEntropyScratch entropy;
+    EndScratch ends;
+    std::vector<MarkingEnd> detected_ends;
+    std::vector<EndMatch> end_matches;
+    std::vector<DalmrPoint> submap;
+  };
+  Step& beginStep();
   void processFrame(const Frame& frame, Estimate& e);
   bool validate(const Frame& frame, Estimate& e) const;
   /// How far the frame's prior is from the last frame used's (m).
@@ -132,7 +152,7 @@ class Localizer {
   /// After validate() refused `frame` for a prior jump: whether the jump has now stayed for
   /// input.prior_jump_restart_frames frames (then the caller restarts the track).
   bool priorJumpStayed(const Frame& frame);
-  Detections prepareDetections(const Frame& frame, Estimate& e) const;
+  void prepareDetections(const Frame& frame, Estimate& e, Detections& d);
   void reacquireIfDue(const Frame& frame, Step& s, Estimate& e);
   SearchArea searchArea(double s) const;
   void associate(Step& s, Estimate& e);
@@ -171,6 +191,7 @@ class Localizer {
   bool has_initial_ = false;
   bool initial_placed_ = false;  // the first frame after reinitialise was used
   bool record_detail_ = false;   // recordFrameDetail
+  Scratch scratch_;
   FrameDetail detail_;
   InitialPose initial_;
   SearchArea initial_area_;

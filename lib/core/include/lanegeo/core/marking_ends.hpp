@@ -77,12 +77,34 @@ struct EndMatch {
   Eigen::Vector2d landmark = Eigen::Vector2d::Zero();
 };
 
+/// Buffers of detectedEnds / matchEnds, kept by the caller between frames: no allocation
+/// once they have grown.
+struct EndScratch {
+  /// One end of any detection polyline (also short, untyped or cut ones: an occlusion can
+  /// leave such a piece across the gap).
+  struct RawEnd {
+    Eigen::Vector2d position;
+    Eigen::Vector2d outward;
+    std::size_t polyline = 0;
+    std::size_t used = kNoFacingEnd;  // index in the returned ends, or none
+  };
+  std::vector<RawEnd> raw;
+  std::vector<MarkingEnd> ends;
+  std::vector<bool> flags_a, flags_b;
+  std::vector<std::size_t> new_index;
+  std::vector<std::uint32_t> near, markings;
+  std::vector<Eigen::Vector2d> landmarks;
+};
+
 /// Both ends of each polyline of at least min_polyline_length_m that are not view cuts,
 /// with the end each faces across a gap; ends facing an unusable piece are left out (see the
 /// header comment). Polylines need >= 2 distinct points (cleaned).
 std::vector<MarkingEnd> detectedEnds(const std::vector<Polyline2>& polylines,
                                      const std::vector<MarkingType>& types,
                                      const MarkingEndConfig& config);
+/// The same into `out` (cleared first), through `scratch`.
+void detectedEnds(const std::vector<Polyline2>& polylines, const std::vector<MarkingType>& types,
+                  const MarkingEndConfig& config, EndScratch& scratch, std::vector<MarkingEnd>& out);
 
 /// For each detected end placed in the world at `pose`, the nearest free map end within
 /// match_radius_m whose outward direction agrees and whose type is compatible; ends with
@@ -91,5 +113,8 @@ std::vector<MarkingEnd> detectedEnds(const std::vector<Polyline2>& polylines,
 /// most max_per_frame matches, in the order of `ends`.
 std::vector<EndMatch> matchEnds(const std::vector<MarkingEnd>& ends, const Pose2& pose,
                                 const LaneMap& map, const MarkingEndConfig& config);
+/// The same into `out` (cleared first), through `scratch`.
+void matchEnds(const std::vector<MarkingEnd>& ends, const Pose2& pose, const LaneMap& map,
+               const MarkingEndConfig& config, EndScratch& scratch, std::vector<EndMatch>& out);
 
 }  // namespace lanegeo::core

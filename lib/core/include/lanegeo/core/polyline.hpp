@@ -20,6 +20,9 @@ struct CleanedPolyline {
 /// Drops non-finite points and points closer than `min_segment_m` (m) to the previously kept
 /// point, so that no zero-length segment survives. Order is preserved.
 CleanedPolyline cleanPolyline(const Polyline2& in, double min_segment_m);
+/// The same into `out` (cleared first; its capacity is kept: no allocation once it is large
+/// enough). Returns what was dropped; `out.points` is unused.
+CleanedPolyline cleanPolylineInto(const Polyline2& in, double min_segment_m, Polyline2& out);
 
 /// Total arc length (m).
 double polylineLength(const Polyline2& points);
@@ -29,6 +32,8 @@ double polylineLength(const Polyline2& points);
 /// when the whole polyline is). At most `max_points` points are produced (the rest of the
 /// polyline is cut). Input must be clean (see cleanPolyline); step must be > 0.
 Polyline2 resamplePolyline(const Polyline2& points, double step_m, std::size_t max_points);
+/// The same into `out` (cleared first, capacity kept).
+void resamplePolylineInto(const Polyline2& points, double step_m, std::size_t max_points, Polyline2& out);
 
 /// Signed turn angle (rad, in (-pi, pi], counter-clockwise positive) at every point between
 /// the incoming and outgoing segment; 0 at both end points. Same size as the input.
@@ -36,6 +41,8 @@ std::vector<double> signedDeltaAngles(const Polyline2& points);
 
 /// |signedDeltaAngles| (rad, in [0, pi]): independent of the direction the polyline is drawn.
 std::vector<double> absoluteDeltaAngles(const Polyline2& points);
+/// The same into `out` (resized to the input's size, capacity kept).
+void absoluteDeltaAnglesInto(const Polyline2& points, std::vector<double>& out);
 
 /// Unit tangent at every point: direction of (p[l+1] - p[l-1]); one-sided at the ends.
 std::vector<Eigen::Vector2d> polylineTangents(const Polyline2& points);

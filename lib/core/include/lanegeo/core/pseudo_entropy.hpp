@@ -30,4 +30,15 @@ double pseudoEntropyOfDeltas(const std::vector<double>& absolute_delta_angles_ra
 double pseudoEntropy(const std::vector<Polyline2>& clean_polylines,
                      const PseudoEntropyConfig& config, std::size_t max_points_per_polyline);
 
+/// Buffers of pseudoEntropy, kept by the caller between frames (no allocation once large
+/// enough).
+struct PseudoEntropyScratch {
+  Polyline2 resampled;
+  std::vector<double> delta;
+};
+/// The same over the first `count` polylines, through `scratch`.
+double pseudoEntropy(const std::vector<Polyline2>& clean_polylines, std::size_t count,
+                     const PseudoEntropyConfig& config, std::size_t max_points_per_polyline,
+                     PseudoEntropyScratch& scratch);
+
 }  // namespace lanegeo::core

@@ -10,7 +10,7 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <unordered_map>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -32,11 +32,12 @@ class RepeatedObservations {
 
  private:
   struct Run {
+    std::uint64_t key = 0;  // of the feature's position (bit-exact)
     std::size_t frames = 0;
     double last_stamp = 0.0;
   };
   double memory_s_;
-  std::unordered_map<std::uint64_t, Run> runs_;
+  std::vector<Run> runs_;
 };
 
 }  // namespace lanegeo::core

@@ -1,4 +1,6 @@
-// Sliding-window pose graph (paper Eqs. 1-3) over the last N frames, solved with Ceres.
+// Sliding-window pose graph (paper Eqs. 1-3) over the last N frames, solved by our own
+// Levenberg-Marquardt on its dense normal equations (graph.solver, window_graph_dense.cpp:
+// no allocation per solve) or, as before, with Ceres.
 // Factors: landmark residuals (Eq. 1, per associated detection point), odometry residuals
 // between consecutive frames (Eq. 2), and one prior on the oldest pose. When a frame leaves
 // the window it is marginalised (Schur complement of its own factors onto the next pose,
@@ -18,15 +20,16 @@
 // weights and the start of the solve from the whole window; the solve is least squares.
 #pragma once
 
+#include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <cstdint>
-#include <deque>
 #include <memory>
 #include <optional>
 #include <vector>
 
 #include "lanegeo/core/robust_losses.hpp"
 #include "lanegeo/core/se2.hpp"
+#include "lanegeo/core/slot_ring.hpp"
 #include "lanegeo/core/window_inliers.hpp"
 
 namespace ceres {
@@ -36,7 +39,17 @@ class Problem;
 
 namespace lanegeo::core {
 
+namespace detail {
+class NormalEquations;
+}
+
 enum class RobustLoss { None, Huber, Dcs, GncTls, ConvexRelaxation };
+
+/// The window's least-squares solver. DenseLm: Levenberg-Marquardt on the dense normal
+/// equations of the window (3N unknowns, N ≤ a few dozen), in buffers kept between solves;
+/// Ceres: a ceres::Problem built for every solve (SPARSE_NORMAL_CHOLESKY), the previous
+/// form, kept for the benchmark's ratio. The same cost, so the same minimum.
+enum class WindowSolver { DenseLm, Ceres };
 
 struct WindowGraphConfig {
   // N (frames). 10 frames = 1 s at 10 Hz ≈ 10-15 m of driving: enough overlap for the
@@ -79,8 +92,9 @@ struct WindowGraphConfig {
   // applies to them, and its marking ends as one 4-row block (EndSetResidual, every
   // preset); false: one block per landmark (the previous form, kept for the benchmark).
   bool compress_line_landmarks = true;
-  int max_iterations = 6;                      // Ceres iterations per solve
-  // Ceres time limit per solve (s); 0 (default): none. max_iterations is the working bound;
+  WindowSolver solver = WindowSolver::DenseLm;
+  int max_iterations = 6;                      // solver iterations (steps tried) per solve
+  // Time limit per solve (s); 0 (default): none. max_iterations is the working bound;
   // a time limit makes the solution depend on the machine's load (see
   // DcSacConfig::time_budget_ms), so it is off unless a deployment asks for it.
   double max_solver_time_s = 0.0;
@@ -155,7 +169,7 @@ class WindowGraph {
   /// Appends a frame: its odometry pose (for Eq. 2), the initial estimate, its landmarks.
   /// Marginalises the oldest frame first when the window is full.
   void addFrame(double stamp, const Pose2& odometry, const Pose2& initial_estimate,
-                std::vector<GraphLandmark> landmarks);
+                const std::vector<GraphLandmark>& landmarks);
   GraphSolveSummary solve();
 
   Pose2 newestPose() const;
@@ -200,13 +214,19 @@ class WindowGraph {
   void buildBlocks(std::size_t k);
   void marginalizeOldest();
   double solveOnce(int* iterations, bool* usable);
+  double solveCeres(int* iterations, bool* usable);
+  double solveDense(int* iterations, bool* usable);
+  /// Every factor of the window at the current estimates into `ne`: the gauge prior, each
+  /// frame's absolute prior and landmarks, the odometry and motion priors between frames
+  /// (`reporting`: the landmarks' reporting covariances, for the published covariance).
+  void accumulateWindow(detail::NormalEquations& ne, bool reporting) const;
   void solveGnc(GraphSolveSummary& summary);
   void solveSelected(GraphSolveSummary& summary);
   void addWindowFactors(ceres::Problem& problem);
   void updateCovariance();
 
   WindowGraphConfig config_;
-  std::deque<Frame> frames_;
+  SlotRing<Frame> frames_;  // oldest first; slots reused (no allocation per frame)
   Eigen::Vector3d prior_mean_ = Eigen::Vector3d::Zero();
   Eigen::Matrix3d prior_info_ = Eigen::Matrix3d::Identity();
   Eigen::Matrix3d newest_covariance_ = Eigen::Matrix3d::Identity();
@@ -218,6 +238,14 @@ class WindowGraph {
   std::shared_ptr<ceres::CostFunction> gauge_;  // the prior on the oldest pose, per solve
   Eigen::MatrixXd scratch_h_;
   Eigen::VectorXd scratch_b_;
+  // The dense solver's buffers (solveDense) and the covariance's right-hand side / solution.
+  struct DenseScratch {
+    Eigen::MatrixXd h, h_trial, damped, rhs, cols;
+    Eigen::VectorXd b, b_trial, delta, hd, x_saved;
+    Eigen::LLT<Eigen::MatrixXd> llt;
+    Eigen::LDLT<Eigen::MatrixXd> ldlt;
+  };
+  DenseScratch dense_;
 };
 
 }  // namespace lanegeo::core

@@ -199,7 +199,8 @@ void VehicleSession::process(QueuedFrame&& queued, const std::shared_ptr<const L
   std::string initial_note = applyInitialPose(prior);  // initialpose: between frames
   if (!jump_note.empty()) initial_note = initial_note.empty() ? jump_note : jump_note + "; " + initial_note;
   const bool markers_due = markersDue(frame.stamp);
-  const core::Estimate e = localizer_.process(frame);
+  localizer_.process(frame, estimate_);  // the estimate's buffers are kept between frames
+  const core::Estimate& e = estimate_;
   if (!e.frame_used) return drop(queued.frame.stamp, dropReasonOf(e.status));
   // 4 outputs, stamped with the detection stamp
   stats_.frames_processed++;

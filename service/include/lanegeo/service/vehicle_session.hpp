@@ -75,6 +75,7 @@ class VehicleSession {
   ServiceStats stats_;
   OdometryBuffer odometry_;
   core::Localizer localizer_;                        // process() only
+  core::Estimate estimate_;                          // process() only: the last frame's
   MarkerThrottle markers_;                           // process() only
   std::shared_ptr<const LoadedMap> localizer_map_;   // process() only
   std::optional<core::InitialPose> last_track_;      // process() only: last pose, its prior

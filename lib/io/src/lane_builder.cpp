@@ -74,8 +74,16 @@ class StartIndex {
 
  private:
   std::pair<std::int64_t, std::int64_t> cellOf(const Eigen::Vector2d& p) const {
-    return {static_cast<std::int64_t>(std::floor(p.x() / cell_m_)),
-            static_cast<std::int64_t>(std::floor(p.y() / cell_m_))};
+    return {cellIndex(p.x()), cellIndex(p.y())};
+  }
+  /// floor(v / cell) as an integer, saturated: a map's coordinates can be anything finite
+  /// (fuzz_osm_map: 1.46e22 m), and a double outside int64's range has no conversion
+  /// (undefined behaviour); such far points share the edge cells, non-finite ones cell 0.
+  std::int64_t cellIndex(double v) const {
+    constexpr double kLimit = 4.0e18;  // inside ±2^63, and ±1 (the neighbour cells) stays inside
+    const double c = std::floor(v / cell_m_);
+    if (std::isnan(c)) return 0;
+    return static_cast<std::int64_t>(std::clamp(c, -kLimit, kLimit));
   }
   static std::uint64_t key(std::pair<std::int64_t, std::int64_t> c) {
     return (static_cast<std::uint64_t>(c.first) * 0x9E3779B97F4A7C15ULL) ^

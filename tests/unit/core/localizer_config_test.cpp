@@ -92,6 +92,7 @@ const BrokenField kBroken[] = {
   {"graph.gnc_final_mu", [](LocalizerConfig& c) { c.graph.gnc_final_mu = kInf; }},
   {"graph.gnc_mu_factor", [](LocalizerConfig& c) { c.graph.gnc_mu_factor = 1.0; }},
   {"graph.end_cauchy_scale_sigma", [](LocalizerConfig& c) { c.graph.end_cauchy_scale_sigma = kNan; }},
+  {"graph.solver", [](LocalizerConfig& c) { c.graph.solver = static_cast<WindowSolver>(9); }},
   {"graph.max_iterations", [](LocalizerConfig& c) { c.graph.max_iterations = 0; }},
   {"graph.max_solver_time_s", [](LocalizerConfig& c) { c.graph.max_solver_time_s = -1.0; }},
   {"ends.match_radius_m", [](LocalizerConfig& c) { c.ends.match_radius_m = 0.0; }},

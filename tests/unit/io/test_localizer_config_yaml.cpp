@@ -69,6 +69,13 @@ TEST(LocalizerConfigYaml, WrongTypesAreNamed) {
   EXPECT_NE(errorOf("localizer: {dcsac: {search_x_m: .nan}}").find("finite"), std::string::npos);
   EXPECT_NE(errorOf("localizer: {graph: {robust_loss: cauchy}}").find("gnc_tls"),
             std::string::npos);
+  EXPECT_NE(errorOf("localizer: {graph: {solver: lapack}}").find("dense_lm or ceres"), std::string::npos);
+}
+
+TEST(LocalizerConfigYaml, WindowSolverIsChosenByName) {
+  EXPECT_EQ(fromText("localizer: {graph: {solver: ceres}}").graph.solver, lanegeo::core::WindowSolver::Ceres);
+  EXPECT_EQ(fromText("localizer: {graph: {solver: dense_lm}}").graph.solver, lanegeo::core::WindowSolver::DenseLm);
+  EXPECT_EQ(fromText("localizer: {preset: nn}").graph.solver, lanegeo::core::WindowSolver::DenseLm);  // the default
 }
 
 TEST(LocalizerConfigYaml, UnknownPresetListsTheValidOnes) {

@@ -88,7 +88,14 @@ class GeoJsonReader {
 
   std::vector<core::Polyline2> lines(const json& geometry, const std::string& where) {
     if (!geometry.is_object()) return {};
-    const std::string type = geometry.value("type", std::string());
+    // A typed default (value("type", std::string())) would throw nlohmann's type_error on a
+    // non-string "type" (fuzz_geojson_map): that is the reader's own error instead.
+    std::string type;
+    if (geometry.contains("type")) {
+      const json& type_value = geometry["type"];
+      if (!type_value.is_string()) fail(where + ".type", "expected a string");
+      type = type_value.get<std::string>();
+    }
     if (!geometry.contains("coordinates")) fail(where, "geometry without coordinates");
     const json& coordinates = geometry["coordinates"];
     const std::string at = where + ".coordinates";

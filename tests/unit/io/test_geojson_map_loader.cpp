@@ -143,5 +143,13 @@ TEST(GeoJsonMapLoader, LonLatOutOfRangeIsAnError) {
                   "features[0].geometry.coordinates[1]: lat/lon out of range");
 }
 
+TEST(GeoJsonMapLoader, NonStringGeometryTypeIsAnError) {
+  // fuzz_geojson_map: an array as the geometry's "type" escaped as nlohmann's type_error.
+  TempDir dir;
+  const std::string path = writeFile(dir.file("type.geojson"), collection(R"(
+    {"type": "Feature", "geometry": {"type": [1, 2], "coordinates": [[0, 0], [1, 0]]}})"));
+  EXPECT_CONTAINS(ioErrorMessage([&] { loadMap(path, local()); }), "features[0].geometry.type: expected a string");
+}
+
 }  // namespace
 }  // namespace lanegeo::io

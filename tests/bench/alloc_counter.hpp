@@ -1,5 +1,5 @@
-// Heap allocations of the benchmark process (global operator new replaced in
-// alloc_counter.cpp): the count of allocations made by this thread so far.
+// Heap allocations of the benchmark process (the global allocation functions replaced by
+// tests/common/counting_new.hpp, included in alloc_counter.cpp): per thread.
 #pragma once
 
 #include <cstdint>

@@ -154,11 +154,20 @@ DcSacResult runDcSac(const std::vector<DalmrPoint>& det, const LocalMap& local,
                      const Pose2& predicted, const SearchArea& area, const DcSacConfig& cfg,
                      Xoshiro256ss& rng, DcSacWorkspace& ws) {
   DcSacResult result;
-  result.associations.swap(ws.result_assoc);  // the buffer of an earlier frame, if given back
-  result.associations.clear();
+  runDcSac(det, local, predicted, area, cfg, rng, ws, result);
+  return result;
+}
+
+void runDcSac(const std::vector<DalmrPoint>& det, const LocalMap& local, const Pose2& predicted,
+              const SearchArea& area, const DcSacConfig& cfg, Xoshiro256ss& rng, DcSacWorkspace& ws,
+              DcSacResult& result) {
+  std::vector<Association> buffer = std::move(result.associations);  // capacity kept
+  result = DcSacResult{};
+  buffer.clear();
+  result.associations = std::move(buffer);
   const double tau = cfg.inlier_threshold_m;
   const double min_cos = associationMinAbsCos(cfg);
-  if (det.empty() || local.empty()) return result;
+  if (det.empty() || local.empty()) return;
   result.hypotheses_tried = 1;  // the identity
   const auto search_start = Clock::now();
   if (!area.isZero() && det.size() >= 2) {
@@ -282,7 +291,6 @@ DcSacResult runDcSac(const std::vector<DalmrPoint>& det, const LocalMap& local,
                              (area.y_m > 0.0 && std::abs(c.y) >= 0.95 * area.y_m) ||
                              (area.yaw_rad > 0.0 && std::abs(c.yaw) >= 0.95 * area.yaw_rad);
   }
-  return result;
 }
 
 }  // namespace lanegeo::core

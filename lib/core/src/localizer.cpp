@@ -177,9 +177,8 @@ void Localizer::processFrame(const Frame& f, Estimate& e) {
   prepareDetections(f, e, s.det);
   e.counts.detection_points = s.det.points.size();
   const auto t_entropy = Clock::now();
-  e.pseudo_entropy_per_m = pseudoEntropy(s.det.clean_polylines, s.det.clean_polylines.size(),
-                                         config_.self_tuning.entropy, config_.input.max_points_per_polyline,
-                                         scratch_.entropy);
+  e.pseudo_entropy_per_m = pseudoEntropy(s.det.clean_polylines, config_.self_tuning.entropy,
+                                         config_.input.max_points_per_polyline, scratch_.entropy);
   e.timings.entropy_ms = msSince(t_entropy);
   // Self-tuning factor of Eq. 8: how informative the scene is. It scales Φ only with
   // self-tuning (searchArea), but the state machine's test of an informative scene

@@ -105,13 +105,8 @@ void Localizer::associate(Step& s, Estimate& e) {
     e.timings.association_ms = msSince(t);
     return;
   }
-  DcSacResult r = runDcSac(search_points, local_map_, s.predicted, a, config_.dcsac, rng_, dcsac_workspace_);
-  // The associations' buffer goes back to the workspace when this frame is done with it.
-  struct GiveBack {
-    std::vector<Association>& from;
-    std::vector<Association>& to;
-    ~GiveBack() { to.swap(from); }
-  } give_back{r.associations, dcsac_workspace_.result_assoc};
+  DcSacResult& r = scratch_.dcsac;  // its associations' capacity kept between frames
+  runDcSac(search_points, local_map_, s.predicted, a, config_.dcsac, rng_, dcsac_workspace_, r);
   e.timings.dcsac_search_ms = r.search_ms;
   e.timings.dcsac_refit_ms = r.refit_ms;
   if (!submap.empty()) {  // the frame's own points under the submap's ΔT*

@@ -15,16 +15,15 @@ double pseudoEntropyOfDeltas(const std::vector<double>& absolute_delta_angles_ra
 double pseudoEntropy(const std::vector<Polyline2>& clean_polylines,
                      const PseudoEntropyConfig& config, std::size_t max_points_per_polyline) {
   PseudoEntropyScratch scratch;
-  return pseudoEntropy(clean_polylines, clean_polylines.size(), config, max_points_per_polyline, scratch);
+  return pseudoEntropy(clean_polylines, config, max_points_per_polyline, scratch);
 }
 
-double pseudoEntropy(const std::vector<Polyline2>& clean_polylines, std::size_t count,
-                     const PseudoEntropyConfig& config, std::size_t max_points_per_polyline,
-                     PseudoEntropyScratch& scratch) {
+double pseudoEntropy(const std::vector<Polyline2>& clean_polylines, const PseudoEntropyConfig& config,
+                     std::size_t max_points_per_polyline, PseudoEntropyScratch& scratch) {
   if (!(config.entropy_step_m > 0.0)) return 0.0;
   double s = 0.0;
-  for (std::size_t h = 0; h < count && h < clean_polylines.size(); ++h) {
-    resamplePolylineInto(clean_polylines[h], config.entropy_step_m, max_points_per_polyline, scratch.resampled);
+  for (const Polyline2& line : clean_polylines) {
+    resamplePolylineInto(line, config.entropy_step_m, max_points_per_polyline, scratch.resampled);
     absoluteDeltaAnglesInto(scratch.resampled, scratch.delta);
     s += pseudoEntropyOfDeltas(scratch.delta);
   }

@@ -10,3 +10,8 @@ endforeach()
 lanegeo_add_gtest(NAME core_window_normal_equations_test SOURCES window_normal_equations_test.cpp
                   LIBS lanegeo_core LABELS unit)
 target_include_directories(core_window_normal_equations_test PRIVATE ${PROJECT_SOURCE_DIR}/lib/core/src)
+
+# The counting allocation functions (tests/common/counting_new.hpp) of the allocation tests.
+foreach(t window_graph_dense localizer_allocations)
+  target_include_directories(core_${t}_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/common)
+endforeach()

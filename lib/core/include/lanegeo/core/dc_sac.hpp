@@ -97,9 +97,6 @@ struct DcSacResult {
 struct DcSacWorkspace {
   std::vector<std::uint32_t> subset, cand_a, cand_b, compatible;
   std::vector<Association> refit_assoc;
-  // The buffer the next result's associations take (a caller that is done with a result may
-  // swap its associations back here: the Localizer does).
-  std::vector<Association> result_assoc;
 };
 
 /// `detections`: DA-LMR points in the vehicle frame. `rng`: the caller's seeded engine.
@@ -110,6 +107,10 @@ DcSacResult runDcSac(const std::vector<DalmrPoint>& detections, const LocalMap& 
 DcSacResult runDcSac(const std::vector<DalmrPoint>& detections, const LocalMap& local_map,
                      const Pose2& predicted, const SearchArea& area, const DcSacConfig& config,
                      Xoshiro256ss& rng);
+/// The same into `result` (every field set anew; its associations' capacity is reused).
+void runDcSac(const std::vector<DalmrPoint>& detections, const LocalMap& local_map, const Pose2& predicted,
+              const SearchArea& area, const DcSacConfig& config, Xoshiro256ss& rng, DcSacWorkspace& workspace,
+              DcSacResult& result);
 
 /// NN radius association of all detection points under world pose `pose` (used by DC-SAC
 /// for its final associations and by Φ = 0). A map point whose tangent makes |cos| below

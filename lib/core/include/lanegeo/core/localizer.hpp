@@ -141,6 +141,7 @@ class Localizer {
     std::vector<MarkingEnd> detected_ends;
     std::vector<EndMatch> end_matches;
     std::vector<DalmrPoint> submap;
+    DcSacResult dcsac;
   };
   Step& beginStep();
   void processFrame(const Frame& frame, Estimate& e);

@@ -36,9 +36,8 @@ struct PseudoEntropyScratch {
   Polyline2 resampled;
   std::vector<double> delta;
 };
-/// The same over the first `count` polylines, through `scratch`.
-double pseudoEntropy(const std::vector<Polyline2>& clean_polylines, std::size_t count,
-                     const PseudoEntropyConfig& config, std::size_t max_points_per_polyline,
-                     PseudoEntropyScratch& scratch);
+/// The same through `scratch`.
+double pseudoEntropy(const std::vector<Polyline2>& clean_polylines, const PseudoEntropyConfig& config,
+                     std::size_t max_points_per_polyline, PseudoEntropyScratch& scratch);
 
 }  // namespace lanegeo::core

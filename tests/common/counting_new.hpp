@@ -1,7 +1,9 @@
 // Counting replacements of the global allocation functions, for the tests that assert how
-// often the code under test allocates. Include it in exactly one source file of a test
-// executable: every form of operator new and delete is replaced (also nothrow and aligned),
-// all on malloc / aligned_alloc / free, so that sanitizers see matching pairs.
+// often the code under test allocates and for lanegeo_bench_core's allocations per frame.
+// Include it in exactly one source file of an executable: every form of operator new and
+// delete is replaced (also nothrow and aligned), all on malloc / aligned_alloc / free, so
+// that sanitizers see matching pairs. The count is per thread (a benchmark library's own
+// threads do not count).
 #pragma once
 
 #include <cstddef>
@@ -9,8 +11,8 @@
 #include <new>
 
 namespace lanegeo::counting {
-inline std::size_t g_allocations = 0;
-/// operator new calls of the process so far (the tests are single-threaded).
+inline thread_local std::size_t g_allocations = 0;
+/// operator new calls made by the calling thread so far.
 inline std::size_t allocations() { return g_allocations; }
 inline void* countedAlloc(std::size_t n, std::size_t align) {
   ++g_allocations;

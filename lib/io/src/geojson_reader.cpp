@@ -47,7 +47,9 @@ class GeoJsonReader {
     assignMissingIds();
     if (options_.load_lanes) {
       map_.lanes = buildLanes(std::move(lanelets),
-                              {options_.centre_spacing_m, options_.successor_tolerance_m});
+                              {options_.centre_spacing_m, options_.successor_tolerance_m,
+                               options_.max_centre_points, options_.max_lanelet_length_m},
+                              path_, map_.warnings);
     }
     return std::move(map_);
   }

@@ -2,7 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <string>
 #include <unordered_map>
+
+#include "lanegeo/io/io_error.hpp"
 
 namespace lanegeo::io::detail {
 namespace {
@@ -44,10 +48,16 @@ void orient(RawLanelet& lanelet) {
   }
 }
 
-Polyline2 computeCentre(const Polyline2& left, const Polyline2& right, double spacing_m) {
+/// Points of the computed centre line: spacing <= spacing_m along the longer bound;
+/// saturated (an infinite or huge length) so that the caller's limit refuses it.
+std::size_t centrePoints(const Polyline2& left, const Polyline2& right, double spacing_m) {
   const double length = std::max(polylineLength(left), polylineLength(right));
   const double segments = std::ceil(length / std::max(spacing_m, 1e-3));
-  const std::size_t n = static_cast<std::size_t>(std::clamp(segments, 1.0, 1e6)) + 1;
+  if (!(segments < 1e15)) return std::numeric_limits<std::size_t>::max();
+  return static_cast<std::size_t>(std::max(segments, 1.0)) + 1;
+}
+
+Polyline2 computeCentre(const Polyline2& left, const Polyline2& right, std::size_t n) {
   const Polyline2 l = resampleByFraction(left, n);
   const Polyline2 r = resampleByFraction(right, n);
   Polyline2 centre(n);
@@ -128,17 +138,39 @@ Polyline2 resampleByFraction(const Polyline2& line, std::size_t n) {
   return out;
 }
 
-std::vector<Lane> buildLanes(std::vector<RawLanelet> lanelets, const LaneBuildSettings& settings) {
+std::vector<Lane> buildLanes(std::vector<RawLanelet> lanelets, const LaneBuildSettings& settings,
+                             const std::string& file, std::vector<std::string>& warnings) {
+  const auto too_long = [&](const RawLanelet& raw) {
+    const double length = std::max(polylineLength(raw.left), polylineLength(raw.right));
+    if (length <= settings.max_lanelet_length_m) return false;
+    warnings.push_back(file + ": lanelet " + std::to_string(raw.id) + ": a bound of " +
+                       std::to_string(length) + " m, longer than max_lanelet_length_m = " +
+                       std::to_string(settings.max_lanelet_length_m) + " m: skipped");
+    return true;
+  };
+  lanelets.erase(std::remove_if(lanelets.begin(), lanelets.end(), too_long), lanelets.end());
   std::vector<Lane> lanes;
   lanes.reserve(lanelets.size());
+  std::size_t computed_points = 0;  // <= settings.max_centre_points
   for (RawLanelet& raw : lanelets) {
     orient(raw);
     Lane lane;
     lane.id = raw.id;
     lane.bidirectional = raw.bidirectional;
-    lane.centre = raw.centre && raw.centre->size() >= 2
-                      ? *raw.centre
-                      : computeCentre(raw.left, raw.right, settings.centre_spacing_m);
+    if (raw.centre && raw.centre->size() >= 2) {
+      lane.centre = *raw.centre;
+    } else {
+      const std::size_t n = centrePoints(raw.left, raw.right, settings.centre_spacing_m);
+      if (n > settings.max_centre_points - computed_points) {
+        throw IoError(file, "lanelet " + std::to_string(raw.id),
+                      "its centre line at " + std::to_string(settings.centre_spacing_m) +
+                          " m spacing would take the map's computed centre-line points above " +
+                          std::to_string(settings.max_centre_points) +
+                          " (max_centre_points): a bound far longer than a road");
+      }
+      computed_points += n;
+      lane.centre = computeCentre(raw.left, raw.right, n);
+    }
     lane.left = std::move(raw.left);
     lane.right = std::move(raw.right);
     if (raw.successors) lane.successors = *raw.successors;

@@ -228,7 +228,10 @@ class OsmReader {
       raw.right = std::move(*right);
       raws.push_back(std::move(raw));
     }
-    map_.lanes = buildLanes(std::move(raws), {options_.centre_spacing_m, options_.successor_tolerance_m});
+    map_.lanes = buildLanes(std::move(raws),
+                            {options_.centre_spacing_m, options_.successor_tolerance_m,
+                             options_.max_centre_points, options_.max_lanelet_length_m},
+                            path_, map_.warnings);
   }
 
   std::string path_;

@@ -122,6 +122,37 @@ TEST(OsmMapLoader, LaneletsBecomeLanesWithCentreAndSuccessors) {
   EXPECT_TRUE(b.successors.empty());
 }
 
+// Computed centre lines count against max_centre_points before they are made, and a lanelet
+// longer than any road is skipped: a few bytes with a far-away node would otherwise resample
+// millions of points.
+TEST(OsmMapLoader, LaneletsAreBoundedInLengthAndCentrePoints) {
+  TempDir dir;
+  const std::string path = writeFile(dir.file("lanes.osm"), twoLanelets("forward", "no"));
+  MapLoadOptions options = localOptions();
+  options.max_centre_points = 33;  // 3 lanelets x 11 points (10 m at 1 m)
+  EXPECT_EQ(loadMap(path, options).lanes.size(), 3U);
+  options.max_centre_points = 32;  // the third lanelet, 203, no longer fits
+  const std::string message = ioErrorMessage([&] { loadMap(path, options); });
+  EXPECT_CONTAINS(message, "lanes.osm: lanelet 203: its centre line at 1.000000 m spacing");
+  EXPECT_CONTAINS(message, "above 32 (max_centre_points)");
+  // A node 1e12 m away (bound 202's end): that lanelet is skipped, nothing resampled.
+  std::string far = twoLanelets("forward", "no");
+  const std::string node6 = node("6", 20, 0);
+  far.replace(far.find(node6), node6.size(), node("6", 1e12, 0));
+  const std::string far_path = writeFile(dir.file("far.osm"), far);
+  const MapData skipped = loadMap(far_path, localOptions());
+  ASSERT_EQ(skipped.lanes.size(), 2U);
+  EXPECT_EQ(skipped.lanes[0].id, 201U);
+  EXPECT_EQ(skipped.lanes[1].id, 203U);
+  ASSERT_EQ(skipped.warnings.size(), 1U);
+  EXPECT_CONTAINS(skipped.warnings[0], "far.osm: lanelet 202: a bound of 999999999990.000000 m");
+  EXPECT_CONTAINS(skipped.warnings[0], "longer than max_lanelet_length_m = 20000.000000 m: skipped");
+  // The markings alone (load_lanes false, as the service reads maps) are not affected.
+  MapLoadOptions markings_only = localOptions();
+  markings_only.load_lanes = false;
+  EXPECT_EQ(loadMap(far_path, markings_only).markings.size(), 4U);
+}
+
 TEST(OsmMapLoader, BoundsRunningAgainstTheLaneletAreReversed) {
   TempDir dir;
   const MapData map =

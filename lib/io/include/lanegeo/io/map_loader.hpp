@@ -16,8 +16,12 @@
 // bounds' first points, left to left and right to right) lies within successor_tolerance_m
 // of this lane's end, and every two-way lane whose END meets this lane's end with sides
 // swapped (it is then entered driving it backwards). Only this forward direction is
-// listed: the lanes that continue a two-way lane driven backwards are not.
+// listed: the lanes that continue a two-way lane driven backwards are not. A lanelet with a
+// bound longer than max_lanelet_length_m is skipped with a warning; computed centre lines
+// beyond max_centre_points in all make the read fail (IoError naming the lanelet).
 #pragma once
+
+#include <cstddef>
 
 #include <string>
 
@@ -37,6 +41,9 @@ struct MapLoadOptions {
   bool load_lanes = true;                 // fill MapData::lanes from lanelet relations
   double centre_spacing_m = 1.0;          // centre line sample spacing when computed
   double successor_tolerance_m = 0.05;    // bound end points closer than this connect
+  std::size_t max_centre_points = 10000000;  // computed centre-line points of all lanes; more:
+                                             // IoError naming the lanelet (160 MB at the limit)
+  double max_lanelet_length_m = 20000.0;  // a lanelet with a longer bound: skipped, a warning
 };
 
 /// Throws IoError naming the file, the element (way/node/relation id, feature index) or

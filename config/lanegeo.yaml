@@ -166,7 +166,8 @@ localizer:
     initial_sigma_yaw_rad: 0.02             # rad, prior of the first frame
     absolute_prior_sigma_xy_m: 75.0         # m, weak per-frame prior at the odometry pose
     absolute_prior_sigma_yaw_rad: 0.2       # rad, weak per-frame prior at the odometry yaw
-    motion_prior_sigma_accel_mps2: 1.0      # m/s², motion-smoothness prior; <= 0 disables it
+    motion_prior_sigma_accel_mps2: 2.0      # m/s², motion-smoothness prior, forward; <= 0 disables it
+    motion_prior_sigma_lateral_mps2: 0.5    # m/s², its sideways component; <= 0: the same as the forward
     point_to_line: true                     # Eq. 1 projected on the marking normal
     max_landmarks_per_frame: 40             # associations kept per frame (uniform subsample)
     robust_loss: none                       # none | huber | dcs | gnc_tls | convex_relaxation (offline only)
@@ -253,7 +254,7 @@ localizer:
     degrade_after_frames: 5                 # consecutive bad frames -> DEGRADED (full Φ)
     lost_after_frames: 30                   # consecutive bad frames -> LOST (Φ widened)
     recover_after_frames: 3                 # consecutive good frames -> TRACKING
-    lost_search_scale: 2.0                  # Φ multiplier while LOST
+    lost_search_scale: 1.0                  # Φ multiplier while LOST (1: the wider search is re-acquisition's)
     warm_start_frames: 3                    # frames, after a fleet warm start each re-acquires (until accepted) over ...
     warm_start_search_scale: 0.4            # ... Φ times this (±2 m: the handover's drift, not a dash period); re-acquisition off: the search box
 

@@ -102,6 +102,8 @@ void validateGraph(const WindowGraphConfig& g) {
   require(finitePos(g.absolute_prior_sigma_yaw_rad), "graph.absolute_prior_sigma_yaw_rad", "must be > 0");
   require(std::isfinite(g.motion_prior_sigma_accel_mps2), "graph.motion_prior_sigma_accel_mps2",
           "must be finite (<= 0 disables it)");
+  require(std::isfinite(g.motion_prior_sigma_lateral_mps2), "graph.motion_prior_sigma_lateral_mps2",
+          "must be finite (<= 0: graph.motion_prior_sigma_accel_mps2)");
   require(g.max_landmarks_per_frame >= 1, "graph.max_landmarks_per_frame", "must be >= 1");
   require(g.robust_loss == RobustLoss::None || g.robust_loss == RobustLoss::Huber ||
               g.robust_loss == RobustLoss::Dcs || g.robust_loss == RobustLoss::GncTls ||

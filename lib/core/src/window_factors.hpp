@@ -31,7 +31,9 @@ inline OdometryResidual odometryFactor(const Pose2& a, const Pose2& b, const Win
 inline std::optional<MotionPriorResidual> motionFactor(double t0, double t1, double t2, const WindowGraphConfig& c) {
   const double dt1 = t1 - t0, dt2 = t2 - t1;
   if (c.motion_prior_sigma_accel_mps2 <= 0.0 || dt1 <= 1e-3 || dt2 <= 1e-3) return std::nullopt;
-  return MotionPriorResidual(dt1, dt2, c.motion_prior_sigma_accel_mps2);
+  const double lateral = c.motion_prior_sigma_lateral_mps2 > 0.0 ? c.motion_prior_sigma_lateral_mps2
+                                                                 : c.motion_prior_sigma_accel_mps2;
+  return MotionPriorResidual(dt1, dt2, c.motion_prior_sigma_accel_mps2, lateral);
 }
 
 }  // namespace lanegeo::core::detail

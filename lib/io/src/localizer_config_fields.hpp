@@ -64,6 +64,7 @@ void visitLocalizerFields(core::LocalizerConfig& c, Visitor&& v) {
   v("graph.absolute_prior_sigma_xy_m", c.graph.absolute_prior_sigma_xy_m);
   v("graph.absolute_prior_sigma_yaw_rad", c.graph.absolute_prior_sigma_yaw_rad);
   v("graph.motion_prior_sigma_accel_mps2", c.graph.motion_prior_sigma_accel_mps2);
+  v("graph.motion_prior_sigma_lateral_mps2", c.graph.motion_prior_sigma_lateral_mps2);
   v("graph.solver", c.graph.solver);
   v("graph.max_iterations", c.graph.max_iterations);
   v("graph.max_solver_time_s", c.graph.max_solver_time_s);

@@ -10,6 +10,7 @@
 #include "lanegeo/eval/localizer_step.hpp"
 #include "lanegeo/eval/offline_runner.hpp"
 #include "lanegeo/eval/parallel_for.hpp"
+#include "lanegeo/io/localizer_config_yaml.hpp"
 #include "lanegeo/io/map_loader.hpp"
 #include "lanegeo/sim/map_drive.hpp"
 #include "lanegeo/sim/scenarios.hpp"
@@ -81,7 +82,8 @@ std::string mapPathOf(const DriveCase& drive) {
 }
 
 core::LocalizerConfig loadIndependentConfig(const std::string& preset) {
-  core::LocalizerConfig c = core::presetConfig(preset);
+  const char* file = std::getenv("LANEGEO_MULTI_SEED_CONFIG");
+  core::LocalizerConfig c = file && *file ? io::loadLocalizerConfig(file) : core::presetConfig(preset);
   c.dcsac.time_budget_ms = 1e9;       // DC-SAC stops at max_hypotheses
   c.graph.max_solver_time_s = 1e6;     // the window solver stops at max_iterations
   return c;

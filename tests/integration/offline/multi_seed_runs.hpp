@@ -46,7 +46,9 @@ struct DriveResults {
 /// The preset's config with its two wall-clock safety nets lifted (the DC-SAC time budget,
 /// bounded by max_hypotheses, and Ceres' max_solver_time_s, bounded by max_iterations), so
 /// that the results do not depend on the machine's load: on a busy machine their 20 ms are
-/// hit now and then and change the figures.
+/// hit now and then and change the figures. With LANEGEO_MULTI_SEED_CONFIG naming a YAML file,
+/// its `localizer:` section (config/lanegeo.yaml's layout, its own preset) replaces `preset`:
+/// a candidate change measured against the same bounds and seeds (README.md, "Tests").
 core::LocalizerConfig loadIndependentConfig(const std::string& preset);
 
 /// Path of a map drive's map: LANEGEO_DATA_DIR (else LANEGEO_SOURCE_DIR/../shared/data,

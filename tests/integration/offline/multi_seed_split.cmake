@@ -5,14 +5,21 @@
 # the slow Karlsruhe HD drive (0.972), LostAtMost5sEverySeed everywhere but the slow
 # Karlsruhe aerial drive (seed 2: 5.3 s), the Karlsruhe drives' jitter, coverage and HD
 # longitudinal checks. Nothing moved out. 2026-12-17, DC-SAC's adaptive stop: moved in
-# EllipseShareEverySeed/town_rural_aerial (0.953-0.983); nothing moved out. They run in `make test`
+# EllipseShareEverySeed/town_rural_aerial (0.953-0.983); nothing moved out. 2026-12-22 (later), the
+# motion prior split (forward 2 m/s², sideways 0.5 m/s²) and LOST searching Φ: moved in
+# EllipseShareEverySeed/urban_aerial (0.904-0.983), HdLateralEverySeed/rural_hd and
+# town_rural_hd (worst seeds 0.015 m, were 0.135 / 0.052), HdLongitudinalMedian/rural_hd;
+# nothing moved out. They run in `make test`
 # (multi_seed_regression); every other check is a target (multi_seed_regression_targets,
 # label `targets`, `make test-targets`). A check moves here when the method meets it; its
 # bound never changes. A check of the other map style is skipped wherever it is listed.
 # Close to their bounds (re-measure after a change of the method): HdNoWrongLaneEverySeed/
 # rural_hd 0.8 s (<= 1 s), AerialRpeEverySeed/town_rural_aerial 0.055 m (<= 0.06),
 # LostAtMost5sEverySeed/karlsruhe_slow_hd 4.1 s (<= 5 s), EllipseShareMedian/
-# town_rural_aerial 0.978 and karlsruhe_slow_hd 0.972 (<= 0.99).
+# town_rural_aerial 0.978 and karlsruhe_slow_hd 0.972 (<= 0.99); since 2026-12-22 (later):
+# EllipseShareMedian/rural_aerial 0.988 (<= 0.99), HdLongitudinalMedian/rural_hd (median
+# 1.404 m against the odometry's 1.383 m, the per-seed ratio's median just <= 1),
+# AerialRpeEverySeed/town_rural_aerial 0.056 m.
 set(multi_seed_met_list
   "*AerialAteMedian/urban_aerial"
   "*AerialRpeEverySeed/rural_aerial"
@@ -23,11 +30,14 @@ set(multi_seed_met_list
   "*AerialRpeMedian/urban_aerial"
   "*CoverageEverySeed/*"
   "*EllipseShareEverySeed/town_rural_aerial"
+  "*EllipseShareEverySeed/urban_aerial"
   "*EllipseShareMedian/karlsruhe_slow_hd"
   "*EllipseShareMedian/rural_aerial"
   "*EllipseShareMedian/town_rural_aerial"
   "*EllipseShareMedian/urban_aerial"
   "*EllipseShareMedian/urban_hd"
+  "*HdLateralEverySeed/rural_hd"
+  "*HdLateralEverySeed/town_rural_hd"
   "*HdLateralEverySeed/urban_hd"
   "*HdLateralMedian/rural_hd"
   "*HdLateralMedian/town_rural_hd"
@@ -35,6 +45,7 @@ set(multi_seed_met_list
   "*HdLongitudinalEverySeed/karlsruhe_slow_hd"
   "*HdLongitudinalEverySeed/urban_hd"
   "*HdLongitudinalMedian/karlsruhe_slow_hd"
+  "*HdLongitudinalMedian/rural_hd"
   "*HdLongitudinalMedian/town_rural_hd"
   "*HdLongitudinalMedian/urban_hd"
   "*HdNoWrongLaneEverySeed/rural_hd"

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -15,6 +16,8 @@
 #include <iostream>
 #include <map>
 #include <sstream>
+#include <stdexcept>
+#include <string>
 
 #include "multi_seed_runs.hpp"
 
@@ -38,9 +41,19 @@ const DriveCase kDrives[] = {
     {"karlsruhe_slow_aerial", "", 0.35, false, "karlsruhe_lanelet2_mapping_example.osm", 22.0},
 };
 
+/// Seeds 1-10; LANEGEO_MULTI_SEED_SEEDS="A-B" runs seeds A..B instead (held-out seeds for
+/// a candidate change, README.md "Tests"; the checks then judge those seeds).
 std::vector<std::uint64_t> seeds() {
+  std::uint64_t first = 1, last = 10;
+  if (const char* range = std::getenv("LANEGEO_MULTI_SEED_SEEDS")) {
+    unsigned long long a = 0, b = 0;
+    if (std::sscanf(range, "%llu-%llu", &a, &b) != 2 || a < 1 || b < a || b - a >= 1000)
+      throw std::invalid_argument(std::string("LANEGEO_MULTI_SEED_SEEDS: expected A-B (1 <= A <= B, at most 1000 seeds), got '") + range + "'");
+    first = a;
+    last = b;
+  }
   std::vector<std::uint64_t> s;
-  for (std::uint64_t k = 1; k <= 10; ++k) s.push_back(k);
+  for (std::uint64_t k = first; k <= last; ++k) s.push_back(k);
   return s;
 }
 
@@ -51,6 +64,14 @@ const DriveResults& results(const DriveCase& drive) {
   const std::string table = renderSpreadTable(r);
   std::cout << table << std::flush;
   if (const char* path = std::getenv("LANEGEO_MULTI_SEED_TABLE")) std::ofstream(path, std::ios::app) << table;
+  // One line per seed, for paired comparisons of two configs (the same seeds, the same drives).
+  if (const char* path = std::getenv("LANEGEO_MULTI_SEED_PER_SEED")) {
+    std::ofstream out(path, std::ios::app);
+    for (const SeedResult& s : r.seeds) {
+      out << drive.name << ',' << s.seed << ',' << s.method.ate_rmse_m << ',' << s.method.lateral_rmse_m << ','
+          << s.method.longitudinal_rmse_m << ',' << s.method.ellipse95_share << ',' << s.longest_lost_s << '\n';
+    }
+  }
   return cache.emplace(drive.name, std::move(r)).first->second;
 }
 

@@ -183,14 +183,14 @@ TEST_F(LocalizerBadInput, PriorJumpThatStaysRestartsTheTrackAtItsThirdFrame) {
 }
 
 TEST_F(LocalizerBadInput, PriorJumpsThatDoNotStayNeverRestart) {
-  // Two frames far away, then back: the run of jumped frames ends, the track goes on.
+  // Two frames far away, then back: the run of jumped frames ends, the track goes on. (The
+  // next good frame keeps the drive's 10 m/s: 1 m in 0.1 s, the skipped frames between.)
   for (int k = 0; k < 2; ++k) {
     Frame f;
     f.stamp = stamp_ + 0.05 + 0.01 * k;
     f.prior = Pose2{50000.0, 50000.0, 0.0};
     EXPECT_EQ(loc_.process(f).status, FrameStatus::InvalidPrior);
   }
-  stamp_ += 0.05;
   expectRecovers();
 }
 
@@ -202,7 +202,6 @@ TEST_F(LocalizerBadInput, PriorJumpsFarFromEachOtherNeverRestart) {
     f.prior = Pose2{5000.0 * (k + 1), 0.0, 0.0};
     EXPECT_EQ(loc_.process(f).status, FrameStatus::InvalidPrior) << k;
   }
-  stamp_ += 0.05;
   expectRecovers();
 }
 

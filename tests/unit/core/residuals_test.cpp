@@ -3,6 +3,8 @@
 #include <ceres/gradient_checker.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <memory>
 
 #include "lanegeo/core/gnc_tls.hpp"
@@ -81,7 +83,7 @@ TEST(PosePriorResidual, WrapsYawAndGradient) {
 }
 
 TEST(MotionPriorResidual, ZeroAtConstantVelocityAndGradient) {
-  std::unique_ptr<ceres::CostFunction> cost(MotionPriorResidual::wrap(MotionPriorResidual(0.1, 0.1, 0.5)));
+  std::unique_ptr<ceres::CostFunction> cost(MotionPriorResidual::wrap(MotionPriorResidual(0.1, 0.1, 0.5, 0.25)));
   const double a[3] = {0.0, 0.0, 0.0}, b[3] = {1.0, 0.0, 0.0}, c[3] = {2.0, 0.0, 0.0};
   const double* params[3] = {a, b, c};
   double r[2];
@@ -92,6 +94,22 @@ TEST(MotionPriorResidual, ZeroAtConstantVelocityAndGradient) {
   const double* params2[3] = {a, b, c2};
   ASSERT_TRUE(cost->Evaluate(params2, r, nullptr));
   EXPECT_NEAR(r[0], 20.0, 1e-9);
+  EXPECT_NEAR(r[1], 0.0, 1e-12);
+  // Sideways: frame b heads +x, c lies 0.1 m to its left -> Δv_y = 1 m/s, σ_v = 0.25 · 0.1.
+  const double c3[3] = {2.0, 0.1, 0.0};
+  const double* params3[3] = {a, b, c3};
+  ASSERT_TRUE(cost->Evaluate(params3, r, nullptr));
+  EXPECT_NEAR(r[0], 0.0, 1e-12);
+  EXPECT_NEAR(r[1], 40.0, 1e-9);
+  // A steady turn: the same speed and yaw rate in every frame's own axes -> no residual.
+  const double yaw = 0.05, step = 1.0;
+  const double t0[3] = {0.0, 0.0, 0.0};
+  const double t1[3] = {step * std::cos(yaw / 2), step * std::sin(yaw / 2), yaw};
+  const double t2[3] = {t1[0] + step * std::cos(1.5 * yaw), t1[1] + step * std::sin(1.5 * yaw), 2 * yaw};
+  const double* turn[3] = {t0, t1, t2};
+  ASSERT_TRUE(cost->Evaluate(turn, r, nullptr));
+  EXPECT_NEAR(r[0], 0.0, 1e-9);
+  EXPECT_NEAR(r[1], 0.0, 1e-9);
   const double p[3] = {0.1, 0.2, 0.3}, q[3] = {1.2, 0.7, 0.35}, s[3] = {2.1, 1.3, 0.5};
   expectGradientsMatch(*cost, {p, q, s});
 }

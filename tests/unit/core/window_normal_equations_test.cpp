@@ -67,7 +67,7 @@ TEST_P(NormalEquationsTest, EqualCeresEvaluationOfTheSameFactors) {
   prior_info << 40.0, 5.0, 0.0, 5.0, 30.0, 1.0, 0.0, 1.0, 900.0;
   const OdometryResidual odo01 = OdometryResidual::fromSigmas({1.25, 0.1}, 0.012, 0.1, 0.002);
   const OdometryResidual odo12 = OdometryResidual::fromSigmas({1.2, 0.15}, 0.018, 0.1, 0.002);
-  const MotionPriorResidual motion(0.1, 0.1, 1.0);
+  const MotionPriorResidual motion(0.1, 0.1, 2.0, 0.5);
 
   for (const bool reporting : {false, true}) {
     ceres::Problem::Options po;

@@ -100,14 +100,17 @@ struct OdometryResidual {
 
 /// Motion-smoothness prior over three consecutive frames (ours, not in the paper): the
 /// velocity in the vehicle frame changes by at most what the acceleration allows,
-///   r = (R_jᵀ (t_k - t_j) / dt_jk - R_iᵀ (t_j - t_i) / dt_ij) / (σ_a · (dt_ij + dt_jk) / 2).
-/// A car cannot follow the frame-to-frame jitter of a GNSS-fused prior (here ≈ 0.12 m per
-/// frame); this factor lets the window average it out along the road, where lane lines
-/// carry no information.
+///   r = (R_jᵀ (t_k - t_j) / dt_jk - R_iᵀ (t_j - t_i) / dt_ij) / (σ_a · (dt_ij + dt_jk) / 2),
+/// with σ_a = σ_long for the forward component (accelerating, braking) and σ_lat for the
+/// sideways one (a car does not slip sideways: in a steady turn both velocities are the
+/// same). A car cannot follow the frame-to-frame jitter of a GNSS-fused prior (here ≈ 0.12 m
+/// per frame); this factor lets the window average it out, along the road where lane lines
+/// carry no information and across it where they are missed.
 struct MotionPriorResidual {
-  MotionPriorResidual(double dt_ij, double dt_jk, double sigma_accel)
+  MotionPriorResidual(double dt_ij, double dt_jk, double sigma_long, double sigma_lat)
       : dt_ij_(dt_ij), dt_jk_(dt_jk),
-        inv_sigma_(1.0 / (sigma_accel * 0.5 * (dt_ij + dt_jk))) {}
+        inv_sigma_(1.0 / (sigma_long * 0.5 * (dt_ij + dt_jk))),
+        inv_sigma_lat_(1.0 / (sigma_lat * 0.5 * (dt_ij + dt_jk))) {}
   template <typename T>
   bool operator()(const T* xi, const T* xj, const T* xk, T* r) const {
     using std::cos;
@@ -117,7 +120,7 @@ struct MotionPriorResidual {
     const T vi_x = (ci * ax + si * ay) / T(dt_ij_), vi_y = (-si * ax + ci * ay) / T(dt_ij_);
     const T vj_x = (cj * bx + sj * by) / T(dt_jk_), vj_y = (-sj * bx + cj * by) / T(dt_jk_);
     r[0] = T(inv_sigma_) * (vj_x - vi_x);
-    r[1] = T(inv_sigma_) * (vj_y - vi_y);
+    r[1] = T(inv_sigma_lat_) * (vj_y - vi_y);
     return true;
   }
   static ceres::CostFunction* wrap(const MotionPriorResidual& f) {
@@ -125,7 +128,7 @@ struct MotionPriorResidual {
   }
 
  private:
-  double dt_ij_, dt_jk_, inv_sigma_;
+  double dt_ij_, dt_jk_, inv_sigma_, inv_sigma_lat_;
 };
 
 /// Gaussian prior on one pose: r = L (x - x0) with the yaw difference wrapped, LᵀL = Λ.

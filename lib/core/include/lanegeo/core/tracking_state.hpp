@@ -39,7 +39,10 @@ struct StateConfig {
   std::size_t degrade_after_frames = 5;  // consecutive bad frames -> DEGRADED (full Φ)
   std::size_t lost_after_frames = 30;    // consecutive bad frames -> LOST (Φ widened)
   std::size_t recover_after_frames = 3;  // consecutive good frames -> TRACKING
-  double lost_search_scale = 2.0;        // Φ multiplier while LOST
+  // Φ multiplier while LOST. 1: LOST's DC-SAC searches Φ as DEGRADED does; the wider
+  // search is re-acquisition's, which accepts only an unambiguous answer (a DC-SAC over a
+  // sparse frame in Φ · 2 locked 9 m off on the Karlsruhe drive, README.md).
+  double lost_search_scale = 1.0;
   // After a warm start (a track handed over from another Localizer, blind for the
   // handover) the first this many used frames re-acquire over Φ · warm_start_search_scale
   // (the larger of x and y: the odometry's drift over the gap, not a dash period along the

@@ -69,10 +69,15 @@ struct WindowGraphConfig {
   double absolute_prior_sigma_xy_m = 75.0;     // (m)
   double absolute_prior_sigma_yaw_rad = 0.2;   // (rad)
   // Motion-smoothness prior (MotionPriorResidual), ours: σ of the vehicle-frame
-  // acceleration (m/s²); ≤ 0 disables it. 2 m/s² covers the simulator's 1.5 / 2.0 m/s²
-  // acceleration / braking bounds. Its factor on the leaving frame is dropped, not
+  // acceleration (m/s²), forward; ≤ 0 disables it. 2 m/s² covers the simulator's 1.5 /
+  // 2.0 m/s² acceleration / braking bounds. Its factor on the leaving frame is dropped, not
   // marginalised (the odometry and landmark information of that frame are kept).
-  double motion_prior_sigma_accel_mps2 = 1.0;
+  double motion_prior_sigma_accel_mps2 = 2.0;
+  // σ of the sideways component (m/s²); ≤ 0: the same as the forward. A car's velocity in
+  // its own frame keeps pointing forward (in a steady turn it does not change at all), so
+  // this can be much tighter: 0.5 m/s² holds the lateral position through frames whose
+  // lines are missed or misread (README.md, "Tracking: the motion prior split").
+  double motion_prior_sigma_lateral_mps2 = 0.5;
   bool point_to_line = true;                   // Eq. 1 projected on the marking normal
   std::size_t max_landmarks_per_frame = 40;    // associations kept per frame (subsampled)
   RobustLoss robust_loss = RobustLoss::None;

@@ -222,7 +222,7 @@ localizer:
   # LOST (reacquisition.hpp)
   reacquisition:
     enabled: true
-    period_frames: 5                        # one attempt per this many frames in doubt
+    period_frames: 2                        # one attempt per this many frames in doubt
     min_frames: 1                           # frames (this one included) needed before an attempt
     min_points: 40                          # stacked points needed
     max_points: 120                         # stacked points scored

@@ -42,7 +42,11 @@ namespace lanegeo::core {
 
 struct ReacquisitionConfig {
   bool enabled = true;
-  std::size_t period_frames = 5;       // one attempt per this many frames in doubt, at most
+  // One attempt per this many frames in doubt, at most. 2 (was 5): the doubt ends sooner;
+  // held-out seeds 11-30 of the multi-seed regression: ATE better by > 1 cm on 10 of 160
+  // runs, worse on 1 (+0.010 m); frames in doubt took 0.86 ms (median) on the Karlsruhe
+  // aerial drive, seed 5, against 0.10 ms tracking (README.md).
+  std::size_t period_frames = 2;
   std::size_t min_frames = 1;          // frames (this one included) needed before an attempt
   std::size_t min_points = 40;         // stacked points needed
   std::size_t max_points = 120;        // stacked points scored (newest first)

@@ -37,7 +37,7 @@ test-netns: build
 
 # The paper's comparison over many seeds (issue 14): every preset on four generated drives
 # in both map styles, seeds 1-10, each cut to 1 km, into paper/paper_tables.md in the build
-# directory (415 s on two quiet cores, 2026-12-22); then the figures of README.md (town-rural
+# directory (363 s on two cores beside a niced fuzzer, 2026-12-22); then the figures of README.md (town-rural
 # in both map styles, dcsac against self_tuning_cov) into paper/figures, whose files
 # docs/figures holds. PAPER_ARGS narrows the tables, e.g. PAPER_ARGS="--seeds 3 --km 0.5".
 paper-tables: build

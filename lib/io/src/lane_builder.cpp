@@ -165,8 +165,7 @@ std::vector<Lane> buildLanes(std::vector<RawLanelet> lanelets, const LaneBuildSe
         throw IoError(file, "lanelet " + std::to_string(raw.id),
                       "its centre line at " + std::to_string(settings.centre_spacing_m) +
                           " m spacing would take the map's computed centre-line points above " +
-                          std::to_string(settings.max_centre_points) +
-                          " (max_centre_points): a bound far longer than a road");
+                          std::to_string(settings.max_centre_points) + " (max_centre_points)");
       }
       computed_points += n;
       lane.centre = computeCentre(raw.left, raw.right, n);

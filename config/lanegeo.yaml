@@ -168,6 +168,7 @@ localizer:
     absolute_prior_sigma_yaw_rad: 0.2       # rad, weak per-frame prior at the odometry yaw
     motion_prior_sigma_accel_mps2: 2.0      # m/s², motion-smoothness prior, forward; <= 0 disables it
     motion_prior_sigma_lateral_mps2: 0.5    # m/s², its sideways component; <= 0: the same as the forward
+    nonholonomic_sigma_mps: 0.2             # m/s, sideways speed of a step between frames (a car does not slip sideways); <= 0 disables it
     point_to_line: true                     # Eq. 1 projected on the marking normal
     max_landmarks_per_frame: 40             # associations kept per frame (uniform subsample)
     robust_loss: none                       # none | huber | dcs | gnc_tls | convex_relaxation (offline only)
@@ -205,6 +206,7 @@ localizer:
     jump_yaw_rad: 0.02                      # rad, |ΔT*| yaw that counts as a jump
     min_search_fraction: 0.5                # min(1, S_i/S_min) needed: informative scene
     min_inlier_ratio: 0.5                   # inliers / detection points for a confident jump
+    min_history_points: 20                  # stacked points of the recent frames that must fit better after the jump (fewer: no test; 0: never tested)
 
   # DetectionHistoryConfig: the multi-frame submap (detection_history.hpp)
   history:
@@ -241,12 +243,13 @@ localizer:
     min_matched_fraction: 0.4               # 1 - best score at least
     ambiguity_margin: 0.08                  # hypotheses within this score of the best tie
     distinct_m: 1.5                         # m, tied hypotheses this far apart: ambiguous
+    ridge_max_angle_rad: 0.35               # rad, tied hypotheses in a line are an along-track ridge only within this of the heading (across: ambiguous)
 
   # StateConfig: INITIALIZING / TRACKING / DEGRADED / LOST (tracking_state.hpp);
   # INITIALIZING and DEGRADED search the full area Φ, LOST Φ · lost_search_scale
   state:
     min_inliers: 15                         # associations that always make a good frame
-    min_inlier_ratio: 0.6                   # ... or this share of the frame's detection points
+    min_inlier_ratio: 0.4                   # ... or this share of the frame's detection points
     min_inliers_floor: 6                    # ... but never fewer associations than this
     init_frames: 5                          # good frames before TRACKING (no re-acquisition)
     init_requires_reacquisition: true       # the start is confirmed by a re-acquisition

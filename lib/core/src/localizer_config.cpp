@@ -104,6 +104,7 @@ void validateGraph(const WindowGraphConfig& g) {
           "must be finite (<= 0 disables it)");
   require(std::isfinite(g.motion_prior_sigma_lateral_mps2), "graph.motion_prior_sigma_lateral_mps2",
           "must be finite (<= 0: graph.motion_prior_sigma_accel_mps2)");
+  require(std::isfinite(g.nonholonomic_sigma_mps), "graph.nonholonomic_sigma_mps", "must be finite (<= 0 disables it)");
   require(g.max_landmarks_per_frame >= 1, "graph.max_landmarks_per_frame", "must be >= 1");
   require(g.robust_loss == RobustLoss::None || g.robust_loss == RobustLoss::Huber ||
               g.robust_loss == RobustLoss::Dcs || g.robust_loss == RobustLoss::GncTls ||

@@ -188,10 +188,23 @@ void Localizer::relocalizeIfConfident(const DcSacResult& r, Step& s, Estimate& e
                     std::abs(r.correction.yaw) > rl.jump_yaw_rad;
   const bool confident = static_cast<double>(r.inliers) >=
                          rl.min_inlier_ratio * static_cast<double>(s.det.points.size());
-  if (rl.enabled && s.informative && jump && confident && graph_.size() > 0) {
+  if (rl.enabled && s.informative && jump && confident && graph_.size() > 0 && historyConfirms(s.initial, s)) {
     moveTrack(s.initial.compose(s.predicted.inverse()));
     e.relocalized = true;
   }
+}
+
+bool Localizer::historyConfirms(const Pose2& jumped, const Step& s) {
+  const RelocalizationConfig& rl = config_.relocalization;
+  std::vector<DalmrPoint>& older = scratch_.jump_check;  // capacity kept between frames
+  older.clear();
+  history_.appendStacked(s.predicted, config_.history.max_submap_points, older);
+  if (rl.min_history_points == 0 || older.size() < rl.min_history_points) return true;
+  const double tau = config_.dcsac.inlier_threshold_m, cos_min = associationMinAbsCos(config_.dcsac);
+  double stay = 1.0, moved = 1.0;
+  associateNearest(older, local_map_, s.predicted, tau, &stay, cos_min, scratch_.jump_associations);
+  associateNearest(older, local_map_, jumped, tau, &moved, cos_min, scratch_.jump_associations);
+  return moved < stay;
 }
 
 void Localizer::solveWindow(const Frame& f, Step& s, Estimate& e) {

@@ -34,6 +34,8 @@ void validateReacquisitionConfig(const ReacquisitionConfig& c) {
           "min_matched_fraction must be in [0, 1]");
   require(std::isfinite(c.ambiguity_margin) && c.ambiguity_margin >= 0.0, "ambiguity_margin must be >= 0");
   require(pos(c.distinct_m), "distinct_m must be > 0");
+  require(std::isfinite(c.ridge_max_angle_rad) && c.ridge_max_angle_rad > 0.0 && c.ridge_max_angle_rad <= 1.5708,
+          "ridge_max_angle_rad must be in (0, pi/2]");
 }
 
 namespace {
@@ -212,6 +214,11 @@ ReacquisitionResult reacquire(const std::vector<DalmrPoint>& all_points, const L
   Eigen::Vector2d u = Eigen::Vector2d::UnitX();  // the ridge direction, when there is one
   if (distinct) {
     u = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(spread).eigenvectors().col(1);  // largest
+    if (std::abs(u.x()) < std::cos(cfg.ridge_max_angle_rad)) {  // x: the heading of x̄
+      r.reason = "ambiguous: hypotheses fitting within " + std::to_string(cfg.ambiguity_margin) +
+                 " of the best lie in a row across the road (lanes alike)";
+      return r;
+    }
     double best_along = std::numeric_limits<double>::infinity();
     for (const Hypothesis& h : near) {
       const Eigen::Vector2d v = h.t - best.t;

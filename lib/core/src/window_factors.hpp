@@ -36,4 +36,11 @@ inline std::optional<MotionPriorResidual> motionFactor(double t0, double t1, dou
   return MotionPriorResidual(dt1, dt2, c.motion_prior_sigma_accel_mps2, lateral);
 }
 
+/// The non-holonomic prior between frames stamped t0 < t1, when it applies.
+inline std::optional<NonholonomicResidual> nonholonomicFactor(double t0, double t1, const WindowGraphConfig& c) {
+  const double dt = t1 - t0;
+  if (c.nonholonomic_sigma_mps <= 0.0 || dt <= 1e-3) return std::nullopt;
+  return NonholonomicResidual(dt, c.nonholonomic_sigma_mps);
+}
+
 }  // namespace lanegeo::core::detail

@@ -62,13 +62,15 @@ void WindowGraph::addFrame(double stamp, const Pose2& odometry, const Pose2& ini
 void WindowGraph::marginalizeOldest() {
   Frame& f1 = frames_[0];
   Frame& f2 = frames_[1];
-  // The factors that touch x1 only: its prior, its landmarks, the odometry x1 -> x2 (the
+  // The factors that touch x1 only: its prior, its landmarks, the odometry and non-holonomic priors x1 -> x2 (the
   // motion prior's factor on it is dropped, see WindowGraphConfig).
   detail::NormalEquations ne(2, scratch_h_, &scratch_b_);
   ne.addPosePrior(0, prior_mean_, prior_info_, f1.x);
   ne.addPosePrior(0, toVector(f1.odometry), detail::absolutePriorInfo(config_), f1.x);
   detail::addLandmarks(ne, 0, f1.landmarks, config_, false, f1.x);
   detail::addOdometry(ne, 0, detail::odometryFactor(f1.odometry, f2.odometry, config_), f1.x, f2.x);
+  if (const auto nh = detail::nonholonomicFactor(f1.stamp, f2.stamp, config_))
+    detail::addNonholonomic(ne, 0, *nh, f1.x, f2.x);
   const Eigen::MatrixXd& h = scratch_h_;
   const Eigen::VectorXd& b = scratch_b_;
   const Eigen::Vector3d x2 = f2.x;

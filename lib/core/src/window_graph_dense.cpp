@@ -56,6 +56,8 @@ void WindowGraph::accumulateWindow(detail::NormalEquations& ne, bool reporting) 
     if (k + 1 >= n) continue;
     const Frame& g = frames_[static_cast<std::size_t>(k + 1)];
     detail::addOdometry(ne, k, detail::odometryFactor(f.odometry, g.odometry, config_), f.x, g.x);
+    if (const auto nh = detail::nonholonomicFactor(f.stamp, g.stamp, config_))
+      detail::addNonholonomic(ne, k, *nh, f.x, g.x);
     if (k + 2 >= n) continue;
     const Frame& h = frames_[static_cast<std::size_t>(k + 2)];
     if (const auto m = detail::motionFactor(f.stamp, g.stamp, h.stamp, config_))

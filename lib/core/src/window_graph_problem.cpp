@@ -42,6 +42,9 @@ void WindowGraph::buildBlocks(std::size_t k) {
   b.absolute.reset(PosePriorResidual::create(toVector(f.odometry), detail::absolutePriorInfo(config_)));
   if (k >= 1)
     b.odometry_in.reset(OdometryResidual::wrap(detail::odometryFactor(frames_[k - 1].odometry, f.odometry, config_)));
+  if (k >= 1)
+    if (const auto nh = detail::nonholonomicFactor(frames_[k - 1].stamp, f.stamp, config_))
+      b.sideways_in.reset(NonholonomicResidual::wrap(*nh));
   if (k >= 2)
     if (const auto m = detail::motionFactor(frames_[k - 2].stamp, frames_[k - 1].stamp, f.stamp, config_))
       b.motion_in.reset(MotionPriorResidual::wrap(*m));
@@ -81,6 +84,8 @@ void WindowGraph::addWindowFactors(ceres::Problem& problem) {
     // The odometry from frame k-1 and the motion prior over k-2..k, while those are here.
     if (k >= 1 && f.blocks.odometry_in)
       problem.AddResidualBlock(f.blocks.odometry_in.get(), nullptr, frames_[k - 1].x.data(), xk);
+    if (k >= 1 && f.blocks.sideways_in)
+      problem.AddResidualBlock(f.blocks.sideways_in.get(), nullptr, frames_[k - 1].x.data(), xk);
     if (k >= 2 && f.blocks.motion_in)
       problem.AddResidualBlock(f.blocks.motion_in.get(), nullptr, frames_[k - 2].x.data(), frames_[k - 1].x.data(),
                                xk);

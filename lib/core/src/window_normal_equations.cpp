@@ -138,12 +138,28 @@ void addLandmarks(NormalEquations& ne, Eigen::Index block, const std::vector<Gra
   }
 }
 
+namespace {
+
+/// A factor of R residuals between pose blocks i and i + 1 (no loss).
+template <int R, class F>
+void addBetween(NormalEquations& ne, Eigen::Index i, const F& f, const Eigen::Vector3d& xi,
+                const Eigen::Vector3d& xj) {
+  Eigen::Matrix<double, R, 1> r;
+  Eigen::Matrix<double, R, 6> j;
+  differentiate<R, 2>(f, {&xi, &xj}, r, j);
+  ne.add<R, 2>(r, j, {i, i + 1}, nullptr);
+}
+
+}  // namespace
+
 void addOdometry(NormalEquations& ne, Eigen::Index i, const OdometryResidual& f,
                  const Eigen::Vector3d& xi, const Eigen::Vector3d& xj) {
-  Eigen::Matrix<double, 6, 1> r;
-  Eigen::Matrix<double, 6, 6> j;
-  differentiate<6, 2>(f, {&xi, &xj}, r, j);
-  ne.add<6, 2>(r, j, {i, i + 1}, nullptr);
+  addBetween<6>(ne, i, f, xi, xj);
+}
+
+void addNonholonomic(NormalEquations& ne, Eigen::Index i, const NonholonomicResidual& f,
+                     const Eigen::Vector3d& xi, const Eigen::Vector3d& xj) {
+  addBetween<1>(ne, i, f, xi, xj);
 }
 
 void addMotionPrior(NormalEquations& ne, Eigen::Index i, const MotionPriorResidual& f,

@@ -51,6 +51,9 @@ void addLandmarks(NormalEquations& ne, Eigen::Index block, const std::vector<Gra
 /// Eq. 2 between pose blocks i and i + 1.
 void addOdometry(NormalEquations& ne, Eigen::Index i, const OdometryResidual& f,
                  const Eigen::Vector3d& xi, const Eigen::Vector3d& xj);
+/// The non-holonomic prior between pose blocks i and i + 1.
+void addNonholonomic(NormalEquations& ne, Eigen::Index i, const NonholonomicResidual& f,
+                     const Eigen::Vector3d& xi, const Eigen::Vector3d& xj);
 /// The motion prior over pose blocks i, i + 1, i + 2.
 void addMotionPrior(NormalEquations& ne, Eigen::Index i, const MotionPriorResidual& f,
                     const Eigen::Vector3d& xi, const Eigen::Vector3d& xj, const Eigen::Vector3d& xk);

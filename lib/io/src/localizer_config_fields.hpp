@@ -65,6 +65,7 @@ void visitLocalizerFields(core::LocalizerConfig& c, Visitor&& v) {
   v("graph.absolute_prior_sigma_yaw_rad", c.graph.absolute_prior_sigma_yaw_rad);
   v("graph.motion_prior_sigma_accel_mps2", c.graph.motion_prior_sigma_accel_mps2);
   v("graph.motion_prior_sigma_lateral_mps2", c.graph.motion_prior_sigma_lateral_mps2);
+  v("graph.nonholonomic_sigma_mps", c.graph.nonholonomic_sigma_mps);
   v("graph.solver", c.graph.solver);
   v("graph.max_iterations", c.graph.max_iterations);
   v("graph.max_solver_time_s", c.graph.max_solver_time_s);
@@ -88,6 +89,7 @@ void visitLocalizerFields(core::LocalizerConfig& c, Visitor&& v) {
   v("relocalization.jump_yaw_rad", c.relocalization.jump_yaw_rad);
   v("relocalization.min_search_fraction", c.relocalization.min_search_fraction);
   v("relocalization.min_inlier_ratio", c.relocalization.min_inlier_ratio);
+  v("relocalization.min_history_points", c.relocalization.min_history_points);
 
   v("history.window_s", c.history.window_s);
   v("history.max_travel_m", c.history.max_travel_m);
@@ -119,6 +121,7 @@ void visitLocalizerFields(core::LocalizerConfig& c, Visitor&& v) {
   v("reacquisition.min_matched_fraction", c.reacquisition.min_matched_fraction);
   v("reacquisition.ambiguity_margin", c.reacquisition.ambiguity_margin);
   v("reacquisition.distinct_m", c.reacquisition.distinct_m);
+  v("reacquisition.ridge_max_angle_rad", c.reacquisition.ridge_max_angle_rad);
 
   v("state.min_inliers", c.state.min_inliers);
   v("state.min_inlier_ratio", c.state.min_inlier_ratio);

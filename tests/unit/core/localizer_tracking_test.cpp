@@ -118,3 +118,47 @@ TEST(LocalizerTracking, SparseFramesKeepTracking) {
 
 }  // namespace
 }  // namespace lanegeo::core
+
+namespace lanegeo::core {
+namespace {
+
+/// The intersection drive of FullMethodConvergesThroughAnIntersection; at frame `bad` the
+/// detections are those seen from 1.3 m to the left of the truth (one frame's association
+/// gone wrong): they fit the map there, so DC-SAC moves the pose confidently by 1.3 m.
+std::vector<Estimate> wrongFrameAtTheJunction(const LocalizerConfig& config, int bad) {
+  const std::vector<MapMarking> map = test::intersection();
+  Localizer loc(config, 1);
+  loc.setMap(LaneMap::build(map));
+  Xoshiro256ss rng(5);
+  const Pose2 bias{1.0, -0.8, 0.01};
+  std::vector<Estimate> out;
+  for (int k = 0; k <= bad; ++k) {
+    const Pose2 truth{-45.0 + 1.0 * k, -2.5, 0.0};
+    Frame f;
+    f.stamp = 10.0 + 0.1 * k;
+    f.prior = bias.compose(truth);
+    f.markings = test::detect(map, k == bad ? truth.compose(Pose2{0.0, 1.3, 0.0}) : truth, 0.03, rng);
+    out.push_back(loc.process(f));
+  }
+  return out;
+}
+
+TEST(Localizer, OneWrongFrameDoesNotMoveTheWindowWhenTheRecentFramesDisagree) {
+  // The jump moves the whole window; the frames before the wrong one, stacked, fit the map
+  // better where the track was, so the jump is not made (RelocalizationConfig::
+  // min_history_points). With the test off it is made and the pose lands 1.3 m off.
+  const LocalizerConfig checked = presetConfig("self_tuning_cov");
+  LocalizerConfig unchecked = checked;
+  unchecked.relocalization.min_history_points = 0;
+  const int bad = 38;  // 7 m before the junction's centre: an informative scene
+  const std::vector<Estimate> with = wrongFrameAtTheJunction(checked, bad);
+  const std::vector<Estimate> without = wrongFrameAtTheJunction(unchecked, bad);
+  ASSERT_EQ(with[bad - 1].state, TrackingState::Tracking);
+  EXPECT_TRUE(without[bad].relocalized) << without[bad].reason;
+  EXPECT_GT(without[bad].pose.y - (-2.5), 1.0);
+  EXPECT_FALSE(with[bad].relocalized) << with[bad].reason;
+  EXPECT_LT(std::abs(with[bad].pose.y - (-2.5)), 0.5) << with[bad].reason;
+}
+
+}  // namespace
+}  // namespace lanegeo::core

@@ -97,6 +97,40 @@ TEST(Reacquisition, IdenticalLanesAreRejectedAsAmbiguous) {
   EXPECT_NE(r.reason.find("ambiguous"), std::string::npos) << r.reason;
 }
 
+TEST(Reacquisition, ARowOfLanesAcrossTheRoadIsAmbiguousNotARidge) {
+  // Eight lane lines 3.5 m apart, each one 6 m piece at the same place along the road (a
+  // row of dashes side by side): along the road the pieces fix the position, across it
+  // every lane fits alike. The near-best hypotheses lie on one line across the road; that
+  // is not an unobserved along-track position, and the member nearest the prior (one lane
+  // off, where the prior is) must not be taken.
+  std::vector<MapMarking> markings;
+  for (int k = 0; k < 8; ++k)
+    markings.push_back({static_cast<std::uint64_t>(k + 1), MarkingType::Dashed,
+                        line({4.0, -12.25 + 3.5 * k}, {10.0, -12.25 + 3.5 * k}, 1.0)});
+  const LaneMap map(markings);
+  const std::vector<DalmrPoint> pts = stackedView(markings, drive(-4.0, 0.0, 1.0), 2.5);
+  ASSERT_GE(pts.size(), ReacquisitionConfig{}.min_points);
+  DistanceField field;
+  const Pose2 predicted{0.0, 3.5, 0.0};  // one lane off
+  // distinct_m 2 m: the 6 m pieces fit within the margin up to ±1.5 m along the road, and
+  // the row must stay one line for the ridge test to be reached.
+  ReacquisitionConfig c;
+  c.distinct_m = 2.0;
+  ReacquisitionResult r = reacquire(pts, map, predicted, 10.0, c, field);
+  EXPECT_FALSE(r.accepted) << "accepted y = " << predicted.compose(r.correction).y;
+  EXPECT_NE(r.reason.find("across the road"), std::string::npos) << r.reason;
+  // With the test off (any line counts as a ridge) the row's member nearest the prior is
+  // taken: the lane the prior is in, 3.5 m off. This is what the test prevents.
+  ReacquisitionConfig any_line = c;
+  any_line.ridge_max_angle_rad = 1.5708;
+  r = reacquire(pts, map, predicted, 10.0, any_line, field);
+  ASSERT_TRUE(r.accepted) << r.reason;
+  EXPECT_TRUE(r.along_track_free);
+  EXPECT_NEAR(predicted.compose(r.correction).y, 3.5, 0.2);
+  c.ridge_max_angle_rad = 0.0;
+  EXPECT_THROW(validateReacquisitionConfig(c), std::invalid_argument);
+}
+
 TEST(Reacquisition, TooFewPointsOrNoMatchAreRejected) {
   const std::vector<MapMarking> markings = hdRuralRoad();
   const LaneMap map(markings);

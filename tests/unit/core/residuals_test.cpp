@@ -70,6 +70,27 @@ TEST(OdometryResidual, ZeroAtTheOdometryAndGradient) {
   expectGradientsMatch(*cost, {xc, xd});
 }
 
+TEST(NonholonomicResidual, ZeroOnAnArcSidewaysSpeedOverSigmaAndGradient) {
+  // Two poses on a circle of radius 20 m about the origin, heading along it (a steady
+  // turn): the chord points along the mid-heading, so nothing goes sideways.
+  const double r0 = 20.0, a0 = 0.1, a1 = 0.25;
+  const double xa[3] = {r0 * std::cos(a0), r0 * std::sin(a0), a0 + 1.5707963267948966};
+  const double xb[3] = {r0 * std::cos(a1), r0 * std::sin(a1), a1 + 1.5707963267948966};
+  std::unique_ptr<ceres::CostFunction> cost(NonholonomicResidual::wrap(NonholonomicResidual(0.1, 0.2)));
+  const double* params[2] = {xa, xb};
+  double r = 1.0;
+  ASSERT_TRUE(cost->Evaluate(params, &r, nullptr));
+  EXPECT_NEAR(r, 0.0, 1e-12);
+  // Heading along x, a step of 1 m forward and 0.1 m to the left in 0.1 s: a sideways
+  // speed of 1 m/s, 5 σ of 0.2 m/s.
+  const double xc[3] = {0.0, 0.0, 0.0}, xd[3] = {1.0, 0.1, 0.0};
+  const double* params2[2] = {xc, xd};
+  ASSERT_TRUE(cost->Evaluate(params2, &r, nullptr));
+  EXPECT_NEAR(r, 0.1 / (0.2 * 0.1), 1e-12);
+  const double xe[3] = {0.9, 2.3, 0.1}, xf[3] = {3.0, 3.5, 0.9};
+  expectGradientsMatch(*cost, {xe, xf});
+}
+
 TEST(PosePriorResidual, WrapsYawAndGradient) {
   std::unique_ptr<ceres::CostFunction> cost(
       PosePriorResidual::create({0.0, 0.0, 3.1}, Eigen::Matrix3d::Identity() * 100.0));

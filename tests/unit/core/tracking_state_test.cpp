@@ -103,12 +103,13 @@ TEST(TrackingState, DescribeNamesTheState) {
 }
 
 TEST(EnoughAssociations, AbsoluteOrShareWithFloor) {
-  StateConfig c;  // 15, 0.6, floor 6
+  StateConfig c;  // 15, 0.4, floor 6
   EXPECT_TRUE(enoughAssociations(15, 100, c));   // the absolute minimum always suffices
-  EXPECT_FALSE(enoughAssociations(14, 100, c));  // 14 < 0.6 · 100
+  EXPECT_FALSE(enoughAssociations(14, 100, c));  // 14 < 0.4 · 100
   EXPECT_TRUE(enoughAssociations(12, 12, c));    // a sparse frame fully associated
-  EXPECT_TRUE(enoughAssociations(8, 13, c));     // 8 ≥ 0.6 · 13 = 7.8
-  EXPECT_FALSE(enoughAssociations(7, 13, c));    // 7 < 7.8
+  EXPECT_TRUE(enoughAssociations(12, 22, c));    // 12 ≥ 0.4 · 22 = 8.8 (one false positive of 10 points)
+  EXPECT_TRUE(enoughAssociations(7, 17, c));     // 7 ≥ 6.8
+  EXPECT_FALSE(enoughAssociations(6, 16, c));    // 6 < 6.4
   EXPECT_FALSE(enoughAssociations(5, 5, c));     // below the floor of 6
 }
 

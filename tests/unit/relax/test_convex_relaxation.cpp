@@ -164,7 +164,10 @@ TEST(ConvexRelaxation, WindowGraphSolvesFromTheSelection) {
   core::WindowGraphConfig g;
   g.point_to_line = false;
   g.robust_loss = core::RobustLoss::ConvexRelaxation;
+  // The scene's poses are not a car's path (heading 0.3 rad while moving along x): no
+  // motion or non-holonomic prior.
   g.motion_prior_sigma_accel_mps2 = 0.0;
+  g.nonholonomic_sigma_mps = 0.0;
   core::WindowGraph graph(g);
   for (std::size_t j = 0; j < s.truth.size(); ++j)
     graph.addFrame(0.1 * static_cast<double>(j), s.odometry[j], s.odometry[j], s.landmarks[j]);

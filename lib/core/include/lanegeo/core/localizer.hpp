@@ -142,6 +142,8 @@ class Localizer {
     std::vector<EndMatch> end_matches;
     std::vector<DalmrPoint> submap;
     DcSacResult dcsac;
+    std::vector<DalmrPoint> jump_check;
+    std::vector<Association> jump_associations;
   };
   Step& beginStep();
   void processFrame(const Frame& frame, Estimate& e);
@@ -159,6 +161,9 @@ class Localizer {
   void associate(Step& s, Estimate& e);
   void addLandmarks(const DcSacResult& r, Step& s, Estimate& e);
   void relocalizeIfConfident(const DcSacResult& r, Step& s, Estimate& e);
+  /// Whether the recent frames' detections (the history, stacked at x̄) fit the map better
+  /// under `jumped` than under x̄ (RelocalizationConfig::min_history_points).
+  bool historyConfirms(const Pose2& jumped, const Step& s);
   void moveTrack(const Pose2& world_correction);
   void solveWindow(const Frame& frame, Step& s, Estimate& e);
   void report(const Step& s, Estimate& e);

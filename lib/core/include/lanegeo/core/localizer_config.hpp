@@ -34,6 +34,13 @@ struct RelocalizationConfig {
   double jump_yaw_rad = 0.02;       // |ΔT*| yaw that counts as a jump (rad)
   double min_search_fraction = 0.5; // only when min(1, S_i/S_min) ≥ this (informative scene)
   double min_inlier_ratio = 0.5;    // inliers / detection points for a confident jump
+  // A jump moves the whole window, so one frame's wrong association at an intersection
+  // would carry every frame with it: the jump is made only when the recent frames'
+  // detections (detection_history.hpp, stacked by the prior's motion, at most
+  // history.max_submap_points) fit the map better after it than before (DC-SAC's truncated
+  // score). With fewer stacked points than this there is nothing to test: made as before.
+  // 0: no test.
+  std::size_t min_history_points = 20;
 };
 
 /// Input validation and caps (item 8).

@@ -22,6 +22,8 @@
 //     u it is not (a straight road drawn as one polyline, or dashes that alias every
 //     period). Accept the member of N closest to no correction along u: the lateral offset
 //     and yaw are corrected, the along-track position stays with the prediction;
+//     The line must run along the road (within ridge_max_angle_rad of the heading): a row
+//     across it is lanes alike;
 //   - otherwise (two lanes, two roads that fit about as well): ambiguous, rejected. A lock
 //     two lanes off never happens here: it would need the wrong lane to fit as well as the
 //     right one, and then nothing is accepted.
@@ -65,6 +67,11 @@ struct ReacquisitionConfig {
   double min_matched_fraction = 0.4;   // 1 - s* at least
   double ambiguity_margin = 0.08;      // N: score within this of the best
   double distinct_m = 1.5;             // hypotheses this far apart are distinct (m)
+  // A ridge must run along the road: its direction at most this far from the heading of
+  // x̄. Hypotheses in a row across the road are lanes (or rows of dashes) alike, not an
+  // unobserved along-track position: ambiguous, rejected (Karlsruhe aerial seed 30 started
+  // two lanes off, 8.9 m across the road, from the row's member nearest the prior).
+  double ridge_max_angle_rad = 0.35;
 };
 
 void validateReacquisitionConfig(const ReacquisitionConfig& config);

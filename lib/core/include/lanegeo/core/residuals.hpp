@@ -131,6 +131,32 @@ struct MotionPriorResidual {
   double dt_ij_, dt_jk_, inv_sigma_, inv_sigma_lat_;
 };
 
+/// Non-holonomic prior between consecutive frames (ours, not in the paper): a car does not
+/// move sideways, so the step from frame i to frame j has no component across its heading,
+///   r = (-sin θ̄ (x_j - x_i) + cos θ̄ (y_j - y_i)) / (σ_v · dt),  θ̄ = (θ_i + θ_j) / 2,
+/// σ_v the sideways speed it allows (m/s). The mid-heading is the chord's direction on an
+/// arc of constant curvature, so a steady turn costs nothing. The GNSS-fused prior's
+/// frame-to-frame steps carry a sideways jitter (its bias' increments) that the odometry
+/// factor (Eq. 2) passes on; this one holds the estimate to the direction it is heading
+/// where no lane line is seen (unpainted stretches, missed markings).
+struct NonholonomicResidual {
+  NonholonomicResidual(double dt, double sigma_mps) : inv_sigma_(1.0 / (sigma_mps * dt)) {}
+  template <typename T>
+  bool operator()(const T* xi, const T* xj, T* r) const {
+    using std::cos;
+    using std::sin;
+    const T mid = T(0.5) * (xi[2] + xj[2]);  // θ is kept continuous in the window
+    r[0] = T(inv_sigma_) * (-sin(mid) * (xj[0] - xi[0]) + cos(mid) * (xj[1] - xi[1]));
+    return true;
+  }
+  static ceres::CostFunction* wrap(const NonholonomicResidual& f) {
+    return new ceres::AutoDiffCostFunction<NonholonomicResidual, 1, 3, 3>(new NonholonomicResidual(f));
+  }
+
+ private:
+  double inv_sigma_;
+};
+
 /// Gaussian prior on one pose: r = L (x - x0) with the yaw difference wrapped, LᵀL = Λ.
 /// Carries the marginalised information of frames that left the window.
 struct PosePriorResidual {

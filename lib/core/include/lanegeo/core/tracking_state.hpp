@@ -29,9 +29,12 @@ struct StateConfig {
   // A frame has enough associations when they reach min_inliers, or min_inlier_ratio of its
   // detection points and at least min_inliers_floor: a sparse frame (a slow drive over a
   // sparsely marked map gives 12-20 points) can never reach an absolute minimum, and all
-  // of its points associated is as good as a frame gets.
+  // of its points associated is as good as a frame gets. 0.4 (was 0.6): a sparse frame's
+  // 12 right associations beside one false positive of 10 points (the envelope gives 0-2
+  // per frame) were thrown away; held-out seeds 11-30 of the multi-seed regression: ATE
+  // better by > 1 cm on 38 of 160 runs, worse on 10 (README.md).
   std::size_t min_inliers = 15;          // associations that always suffice
-  double min_inlier_ratio = 0.6;         // share of the frame's detection points that suffices
+  double min_inlier_ratio = 0.4;         // share of the frame's detection points that suffices
   std::size_t min_inliers_floor = 6;     // never fewer associations than this
   std::size_t init_frames = 5;           // good frames before INITIALIZING -> TRACKING
   bool init_requires_reacquisition = true;  // the start is confirmed by a re-acquisition

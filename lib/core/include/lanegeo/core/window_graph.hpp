@@ -78,6 +78,10 @@ struct WindowGraphConfig {
   // this can be much tighter: 0.5 m/s² holds the lateral position through frames whose
   // lines are missed or misread (README.md, "Tracking: the motion prior split").
   double motion_prior_sigma_lateral_mps2 = 0.5;
+  // Non-holonomic prior (NonholonomicResidual), ours: σ of the sideways speed (m/s) of each
+  // step between frames, across the mid-heading; ≤ 0 disables it. The simulator's cars
+  // do not slip; a real car at its rear axle slips by a few cm/s in ordinary turns.
+  double nonholonomic_sigma_mps = 0.2;
   bool point_to_line = true;                   // Eq. 1 projected on the marking normal
   std::size_t max_landmarks_per_frame = 40;    // associations kept per frame (subsampled)
   RobustLoss robust_loss = RobustLoss::None;
@@ -206,7 +210,7 @@ class WindowGraph {
   // motion prior over the two frames before and this one.
   struct Blocks {
     bool built = false;
-    std::shared_ptr<ceres::CostFunction> absolute, lines, ends, odometry_in, motion_in;
+    std::shared_ptr<ceres::CostFunction> absolute, lines, ends, odometry_in, motion_in, sideways_in;
     std::vector<std::shared_ptr<ceres::CostFunction>> single;
   };
   struct Frame {

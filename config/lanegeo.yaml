@@ -155,6 +155,7 @@ localizer:
     initial_sigma_yaw_rad: 0.02             # rad, used while the window fills
     detection_sigma_m: 0.05                 # m, detector point noise added to Σ_ik
     fixed_sigma_m: 0.10                     # m, landmark sigma when adjustment is disabled
+    map_line_sigma_m: 0.06                  # m, error across a short map marking (≤ the map's max_dash_length_m), in the published covariance only (its k landmarks of the j-th frame in a row: k·j·σ² each); 0: none
 
   # WindowGraphConfig (paper Eqs. 1-3)
   graph:
@@ -170,6 +171,7 @@ localizer:
     motion_prior_sigma_lateral_mps2: 0.5    # m/s², its sideways component; <= 0: the same as the forward
     nonholonomic_sigma_mps: 0.2             # m/s, sideways speed of a step between frames (a car does not slip sideways); <= 0 disables it
     point_to_line: true                     # Eq. 1 projected on the marking normal
+    report_residual_scale: true             # published covariance: line landmarks' covariances times max(1, median(r²) / 0.455) of the window's residuals
     max_landmarks_per_frame: 40             # associations kept per frame (uniform subsample)
     robust_loss: none                       # none | huber | dcs | gnc_tls | convex_relaxation (offline only)
     huber_delta_sigma: 2.0                  # whitened units, Huber threshold

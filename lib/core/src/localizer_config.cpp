@@ -89,6 +89,7 @@ void validateCovariance(const CovarianceConfig& c) {
   require(finitePos(c.initial_sigma_yaw_rad), "covariance.initial_sigma_yaw_rad", "must be > 0");
   require(finitePos(c.detection_sigma_m), "covariance.detection_sigma_m", "must be > 0");
   require(finitePos(c.fixed_sigma_m), "covariance.fixed_sigma_m", "must be > 0");
+  require(std::isfinite(c.map_line_sigma_m) && c.map_line_sigma_m >= 0.0, "covariance.map_line_sigma_m", "must be >= 0");
 }
 
 void validateGraph(const WindowGraphConfig& g) {

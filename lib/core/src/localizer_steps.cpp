@@ -162,6 +162,7 @@ void Localizer::addLandmarks(const DcSacResult& r, Step& s, Estimate& e) {
     lm.map_marking = map_->points()[as.map_point].polyline;
     s.landmarks.push_back(lm);
   }
+  addLineMapError(s);
   // Marking ends matched at the DC-SAC pose: point-to-point (marking_ends.hpp)
   Scratch& sc = scratch_;
   detectedEnds(s.det.clean_polylines, s.det.types, config_.ends, sc.ends, sc.detected_ends);
@@ -191,6 +192,33 @@ void Localizer::relocalizeIfConfident(const DcSacResult& r, Step& s, Estimate& e
   if (rl.enabled && s.informative && jump && confident && graph_.size() > 0 && historyConfirms(s.initial, s)) {
     moveTrack(s.initial.compose(s.predicted.inverse()));
     e.relocalized = true;
+  }
+}
+
+void Localizer::addLineMapError(Step& s) {
+  const double sigma = config_.covariance.map_line_sigma_m;
+  if (!(sigma > 0.0)) return;
+  auto& counts = scratch_.line_counts;  // distinct markings of the frame: few, linear search
+  counts.clear();
+  for (const GraphLandmark& lm : s.landmarks) {
+    auto it = std::find_if(counts.begin(), counts.end(), [&](const auto& c) { return c.first == lm.map_marking; });
+    if (it == counts.end()) counts.emplace_back(lm.map_marking, 1);
+    else ++it->second;
+  }
+  line_runs_.beginFrame(s.stamp);
+  const double short_points = map_->config().max_dash_length_m / map_->config().dalmr.resample_step_m;
+  for (auto& [marking, k] : counts) {
+    const MapMarkingInfo& info = map_->markings()[marking];
+    if (static_cast<double>(info.point_count) > short_points) {  // a long line: drawn along its length
+      k = 0;
+      continue;
+    }
+    const auto run = line_runs_.observe(map_->points()[info.first_point].position, s.stamp);
+    k *= run;  // k · j
+  }
+  for (GraphLandmark& lm : s.landmarks) {
+    const auto it = std::find_if(counts.begin(), counts.end(), [&](const auto& c) { return c.first == lm.map_marking; });
+    lm.reported_extra_variance_m2 = static_cast<double>(it->second) * sigma * sigma;
   }
 }
 

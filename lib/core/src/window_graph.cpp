@@ -116,6 +116,7 @@ void WindowGraph::updateCovariance() {
   // H of the window's factors at the solution (window_normal_equations.hpp) with the
   // reporting covariances of the landmarks (GraphLandmark::reported_extra_variance_m2).
   const auto n = static_cast<Eigen::Index>(frames_.size());
+  reporting_scale_ = config_.report_residual_scale ? residualScale() : 1.0;
   detail::NormalEquations ne(n, scratch_h_, nullptr);
   accumulateWindow(ne, true);
   Eigen::MatrixXd& h = scratch_h_;
@@ -130,6 +131,24 @@ void WindowGraph::updateCovariance() {
   d.ldlt.solveInPlace(d.cols);
   const Eigen::Matrix3d c = d.cols.bottomRows<3>();
   if (c.allFinite()) newest_covariance_ = 0.5 * (c + c.transpose());
+}
+
+double WindowGraph::residualScale() {
+  std::vector<double>& r2 = scratch_r2_;  // capacity kept between frames
+  r2.clear();
+  for (const Frame& f : frames_) {
+    const double c = std::cos(f.x.z()), s = std::sin(f.x.z());
+    for (const GraphLandmark& lm : f.landmarks) {
+      if (lm.point_to_point || !config_.point_to_line) continue;
+      const Eigen::Vector2d n = lm.normal.normalized();
+      const double r = n.dot(landmarkError(lm.detection, lm.landmark, f.x.data(), c, s)) / lineSigma(n, lm.covariance);
+      r2.push_back(r * r);
+    }
+  }
+  if (r2.size() < 10) return 1.0;  // too few to tell
+  auto mid = r2.begin() + static_cast<std::ptrdiff_t>(r2.size() / 2);
+  std::nth_element(r2.begin(), mid, r2.end());
+  return std::max(1.0, *mid / 0.455);
 }
 
 void WindowGraph::setGaugePrior(const Pose2& mean, const Eigen::Matrix3d& covariance) {

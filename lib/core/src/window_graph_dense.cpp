@@ -52,7 +52,7 @@ void WindowGraph::accumulateWindow(detail::NormalEquations& ne, bool reporting) 
   for (Eigen::Index k = 0; k < n; ++k) {
     const Frame& f = frames_[static_cast<std::size_t>(k)];
     ne.addPosePrior(k, toVector(f.odometry), abs_info, f.x);
-    detail::addLandmarks(ne, k, f.landmarks, config_, reporting, f.x);
+    detail::addLandmarks(ne, k, f.landmarks, config_, reporting, f.x, reporting ? reporting_scale_ : 1.0);
     if (k + 1 >= n) continue;
     const Frame& g = frames_[static_cast<std::size_t>(k + 1)];
     detail::addOdometry(ne, k, detail::odometryFactor(f.odometry, g.odometry, config_), f.x, g.x);

@@ -113,12 +113,14 @@ ceres::LossFunction* LandmarkLoss::get() {
 }
 
 void addLandmarks(NormalEquations& ne, Eigen::Index block, const std::vector<GraphLandmark>& landmarks,
-                  const WindowGraphConfig& config, bool reporting, const Eigen::Vector3d& x) {
+                  const WindowGraphConfig& config, bool reporting, const Eigen::Vector3d& x,
+                  double reporting_scale) {
   const double c = std::cos(x.z()), s = std::sin(x.z());
   for (const GraphLandmark& lm : landmarks) {
     LandmarkLoss loss(lm, config);
     const Eigen::Matrix2d cov =
-        reporting ? Eigen::Matrix2d(lm.covariance + lm.reported_extra_variance_m2 * Eigen::Matrix2d::Identity())
+        reporting ? Eigen::Matrix2d(reporting_scale * lm.covariance +
+                                    lm.reported_extra_variance_m2 * Eigen::Matrix2d::Identity())
                   : lm.covariance;
     Eigen::Matrix<double, 2, 3> de;
     const Eigen::Vector2d e = landmarkError(lm.detection, lm.landmark, x.data(), c, s, &de);  // Eq. 1

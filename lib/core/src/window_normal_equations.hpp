@@ -45,9 +45,11 @@ class NormalEquations {
 };
 
 /// Eq. 1 of a frame's landmarks in pose block `block` at x, each with its loss;
-/// `reporting`: their covariances with reported_extra_variance_m2 (the published covariance).
+/// `reporting`: their covariances times `reporting_scale`, plus reported_extra_variance_m2
+/// (the published covariance).
 void addLandmarks(NormalEquations& ne, Eigen::Index block, const std::vector<GraphLandmark>& landmarks,
-                  const WindowGraphConfig& config, bool reporting, const Eigen::Vector3d& x);
+                  const WindowGraphConfig& config, bool reporting, const Eigen::Vector3d& x,
+                  double reporting_scale = 1.0);
 /// Eq. 2 between pose blocks i and i + 1.
 void addOdometry(NormalEquations& ne, Eigen::Index i, const OdometryResidual& f,
                  const Eigen::Vector3d& xi, const Eigen::Vector3d& xj);

@@ -45,6 +45,7 @@ void visitLocalizerFields(core::LocalizerConfig& c, Visitor&& v) {
   v("covariance.initial_sigma_yaw_rad", c.covariance.initial_sigma_yaw_rad);
   v("covariance.detection_sigma_m", c.covariance.detection_sigma_m);
   v("covariance.fixed_sigma_m", c.covariance.fixed_sigma_m);
+  v("covariance.map_line_sigma_m", c.covariance.map_line_sigma_m);
 
   v("graph.window_frames", c.graph.window_frames);
   v("graph.odometry_sigma_translation_m", c.graph.odometry_sigma_translation_m);
@@ -53,6 +54,7 @@ void visitLocalizerFields(core::LocalizerConfig& c, Visitor&& v) {
   v("graph.initial_sigma_xy_m", c.graph.initial_sigma_xy_m);
   v("graph.initial_sigma_yaw_rad", c.graph.initial_sigma_yaw_rad);
   v("graph.point_to_line", c.graph.point_to_line);
+  v("graph.report_residual_scale", c.graph.report_residual_scale);
   v("graph.max_landmarks_per_frame", c.graph.max_landmarks_per_frame);
   v("graph.robust_loss", c.graph.robust_loss);
   v("graph.huber_delta_sigma", c.graph.huber_delta_sigma);

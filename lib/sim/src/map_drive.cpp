@@ -22,7 +22,7 @@ SimulatedDrive simulateMapDrive(const io::MapData& map, const MapDriveSpec& spec
   SimulatedDrive out = simulateDrive(map, drive, seed);
   if (spec.aerial) {  // the same seed: the dashes the detections show
     const DetectionSimulator detector(out.map, drive.dash_patterns, drive.noise.detections, seed);
-    out.map = withDigitisedEnds(detector.mapWithPaintedDashes(), kAerialEndNoiseSigmaM, seed);
+    out.map = withHandDigitisedMarkings(detector.mapWithPaintedDashes(), DigitisingConfig{kAerialEndNoiseSigmaM}, seed);
   }
   for (const auto& w : map.warnings) out.warnings.push_back("map: " + w);
   return out;

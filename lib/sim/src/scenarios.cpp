@@ -122,7 +122,7 @@ SimulatedDrive simulateScenario(const std::string& name, std::uint64_t seed,
     const DetectionSimulator detector(drive.map, setup.drive.dash_patterns,
                                       setup.drive.noise.detections, seed);
     io::MapData painted = detector.mapWithPaintedDashes();
-    drive.map = withDigitisedEnds(std::move(painted), setup.network.map_end_noise_sigma_m, seed);
+    drive.map = withHandDigitisedMarkings(std::move(painted), DigitisingConfig{setup.network.map_end_noise_sigma_m}, seed);
   }
   return drive;
 }

@@ -15,6 +15,12 @@
 # HdNoWrongLaneMedian/karlsruhe_slow_hd (0.7 s), LostAtMost5sEverySeed/karlsruhe_slow_aerial
 # (worst 3.5 s, was 5.4); moved out: EllipseShareEverySeed/town_rural_aerial (seed 7:
 # 0.994) and EllipseShareMedian/rural_aerial (0.991): over-cautious by a few frames.
+# Then the aerial maps digitised by their clicked ends (sim/map_digitising.hpp) and the
+# short markings' map error in the published covariance (covariance.map_line_sigma_m
+# 0.06, graph.report_residual_scale): moved in EllipseShareEverySeed on karlsruhe_slow,
+# rural and town_rural aerial (0.908-0.948, 0.904-0.988, 0.931-0.975) and EllipseShareMedian
+# on karlsruhe_slow and rural aerial (0.923, 0.945); moved out AerialRpeEverySeed/
+# karlsruhe_slow_aerial (seed 3: 0.061 m).
 # They run in `make test`
 # (multi_seed_regression); every other check is a target (multi_seed_regression_targets,
 # label `targets`, `make test-targets`). A check moves here when the method meets it; its
@@ -28,7 +34,6 @@
 # AerialRpeEverySeed/town_rural_aerial 0.056 m.
 set(multi_seed_met_list
   "*AerialAteMedian/urban_aerial"
-  "*AerialRpeEverySeed/karlsruhe_slow_aerial"
   "*AerialRpeEverySeed/rural_aerial"
   "*AerialRpeEverySeed/town_rural_aerial"
   "*AerialRpeEverySeed/urban_aerial"
@@ -37,8 +42,13 @@ set(multi_seed_met_list
   "*AerialRpeMedian/town_rural_aerial"
   "*AerialRpeMedian/urban_aerial"
   "*CoverageEverySeed/*"
+  "*EllipseShareEverySeed/karlsruhe_slow_aerial"
+  "*EllipseShareEverySeed/rural_aerial"
+  "*EllipseShareEverySeed/town_rural_aerial"
   "*EllipseShareEverySeed/urban_aerial"
+  "*EllipseShareMedian/karlsruhe_slow_aerial"
   "*EllipseShareMedian/karlsruhe_slow_hd"
+  "*EllipseShareMedian/rural_aerial"
   "*EllipseShareMedian/town_rural_aerial"
   "*EllipseShareMedian/urban_aerial"
   "*EllipseShareMedian/urban_hd"

@@ -86,6 +86,7 @@ const BrokenField kBroken[] = {
   {"graph.motion_prior_sigma_accel_mps2", [](LocalizerConfig& c) { c.graph.motion_prior_sigma_accel_mps2 = kNan; }},
   {"graph.motion_prior_sigma_lateral_mps2", [](LocalizerConfig& c) { c.graph.motion_prior_sigma_lateral_mps2 = kNan; }},
   {"graph.nonholonomic_sigma_mps", [](LocalizerConfig& c) { c.graph.nonholonomic_sigma_mps = kNan; }},
+  {"covariance.map_line_sigma_m", [](LocalizerConfig& c) { c.covariance.map_line_sigma_m = -0.05; }},
   {"graph.max_landmarks_per_frame", [](LocalizerConfig& c) { c.graph.max_landmarks_per_frame = 0; }},
   {"graph.robust_loss", [](LocalizerConfig& c) { c.graph.robust_loss = static_cast<RobustLoss>(17); }},
   {"graph.huber_delta_sigma", [](LocalizerConfig& c) { c.graph.huber_delta_sigma = 0.0; }},

@@ -55,6 +55,32 @@ Drive run(Localizer& loc, const std::vector<MapMarking>& map, int frames, Bias b
 
 double lateralError(const Drive& d, std::size_t k) { return d.estimates[k].pose.y - d.truth[k].y; }
 
+TEST(LocalizerTracking, ShortMarkingsShareTheirMapErrorInThePublishedCovariance) {
+  // covariance.map_line_sigma_m: the landmarks on a short map marking (a 3 m dash) get k·j·σ²
+  // of map variance in the published covariance; those on long lines none. Over a road of
+  // long lines only the published covariance is the same with and without it, bit for bit;
+  // over the painted road (dashes down the centre) it is wider across the road.
+  const auto lateralVariances = [](const std::vector<MapMarking>& map, double sigma) {
+    LocalizerConfig c = presetConfig("self_tuning_cov");
+    c.covariance.map_line_sigma_m = sigma;
+    Localizer loc(c, 3);
+    loc.setMap(std::make_shared<LaneMap>(map));
+    const Drive d = run(loc, map, 60, [](int) { return Pose2{0.3, 0.2, 0.0}; });
+    std::vector<double> v;
+    for (const Estimate& e : d.estimates) v.push_back(e.covariance(1, 1));  // world y: across
+    return v;
+  };
+  const std::vector<MapMarking> lines = test::straightRoad(-500.0, 500.0);
+  EXPECT_EQ(lateralVariances(lines, 0.06), lateralVariances(lines, 0.0));
+  const std::vector<MapMarking> painted = paintedRoad(-500.0, 500.0);
+  const std::vector<double> with = lateralVariances(painted, 0.06), without = lateralVariances(painted, 0.0);
+  ASSERT_EQ(with.size(), without.size());
+  std::size_t wider = 0;
+  for (std::size_t k = 30; k < with.size(); ++k) wider += with[k] > 1.05 * without[k];
+  EXPECT_EQ(wider, with.size() - 30) << "frames 30-59 with the dashes' share, σ_y² " << with.back() << " against "
+                                     << without.back();
+}
+
 TEST(LocalizerTracking, StartTwoLanesOffIsReacquiredInTheRightLane) {
   const std::vector<MapMarking> map = paintedRoad(-500.0, 500.0);
   Localizer loc(presetConfig("self_tuning_cov"), 3);

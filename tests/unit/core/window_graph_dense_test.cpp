@@ -109,6 +109,10 @@ TEST(WindowGraphDense, ItReachesCeresMinimumWithEveryLoss) {
     cfg.robust_loss = loss;
     cfg.motion_prior_sigma_accel_mps2 = c.forward;
     cfg.motion_prior_sigma_lateral_mps2 = c.sideways;
+    // The published covariance's residual scale is a median of the residuals: the two
+    // solvers' millimetre differences under a robust loss move it by a few per cent, which
+    // says nothing about the solvers. Compared without it.
+    cfg.report_residual_scale = false;
     const bool outliers = loss != RobustLoss::None;
     const DriveRun dense = drive(cfg, WindowSolver::DenseLm, outliers);
     const DriveRun ceres = drive(cfg, WindowSolver::Ceres, outliers);

@@ -310,5 +310,52 @@ TEST(WindowGraph, ReportedExtraVarianceWidensTheCovarianceNotTheSolution) {
   EXPECT_NEAR(cov_wide(0, 0), 1.0 / (100.0 + 1.0 / 9.0 + 1.0 / 5625.0), 1e-5);
 }
 
+TEST(WindowGraph, PublishedCovarianceFollowsTheLineResidualsScale) {
+  // One frame at the origin; 20 point-to-line landmarks on y = 0 (normal (0, 1), σ 0.05 m),
+  // detections in pairs at x = 3k, y = ±d: the solution is the origin and every whitened
+  // residual is ±d / 0.05. The published covariance takes the landmarks' covariances times
+  // f = max(1, median(r²) / 0.455): for d = 0.1, r² = 4 and f = 4 / 0.455; for d = 0, f = 1.
+  // By hand, H = Σ JᵀJ / (f σ²) with J = (0, 1, x_d) for each landmark, plus the gauge prior
+  // (σ 3 m, 0.02 rad) and the absolute prior (75 m, 0.2 rad).
+  const auto solve = [](double d, bool scaled) {
+    WindowGraphConfig cfg;
+    cfg.window_frames = 5;
+    cfg.max_iterations = 20;
+    cfg.report_residual_scale = scaled;
+    WindowGraph g(cfg);
+    std::vector<GraphLandmark> lms;
+    for (int k = 1; k <= 10; ++k)
+      for (const double y : {d, -d}) {
+        GraphLandmark lm;
+        lm.detection = Eigen::Vector2d(3.0 * k, y);
+        lm.landmark = Eigen::Vector2d(3.0 * k, 0.0);
+        lm.normal = Eigen::Vector2d::UnitY();
+        lm.covariance = Eigen::Matrix2d::Identity() * 0.05 * 0.05;
+        lms.push_back(lm);
+      }
+    const Pose2 origin{0.0, 0.0, 0.0};
+    g.addFrame(0.0, origin, origin, lms);
+    EXPECT_TRUE(g.solve().usable);
+    EXPECT_NEAR(g.newestPose().y, 0.0, 1e-9);
+    return g.newestCovariance();
+  };
+  const auto byHand = [](double f) {
+    Eigen::Matrix3d h = Eigen::Vector3d(1.0 / 9.0 + 1.0 / 5625.0, 1.0 / 9.0 + 1.0 / 5625.0,
+                                        1.0 / 0.0004 + 1.0 / 0.04).asDiagonal();
+    for (int k = 1; k <= 10; ++k) {
+      const Eigen::Vector3d j(0.0, 1.0, 3.0 * k);
+      h += 2.0 * j * j.transpose() / (f * 0.05 * 0.05);  // two landmarks at each x
+    }
+    return Eigen::Matrix3d(h.inverse());
+  };
+  const Eigen::Matrix3d wide = solve(0.1, true), plain = solve(0.1, false), exact = solve(0.0, true);
+  const Eigen::Matrix3d wide_hand = byHand(4.0 / 0.455), plain_hand = byHand(1.0);
+  EXPECT_NEAR(wide(1, 1), wide_hand(1, 1), 1e-3 * wide_hand(1, 1));
+  EXPECT_NEAR(wide(2, 2), wide_hand(2, 2), 1e-3 * wide_hand(2, 2));
+  EXPECT_NEAR(plain(1, 1), plain_hand(1, 1), 1e-3 * plain_hand(1, 1));
+  EXPECT_NEAR(exact(1, 1), plain_hand(1, 1), 1e-3 * plain_hand(1, 1));  // residuals 0: f = 1
+  EXPECT_GT(wide(1, 1), 8.0 * plain(1, 1));
+}
+
 }  // namespace
 }  // namespace lanegeo::core

@@ -186,24 +186,58 @@ TEST(Envelope, ProfilesCarryTheIssuesFigures) {
   EXPECT_THROW(noiseProfile("gentle"), std::invalid_argument);
 }
 
-TEST(Envelope, DigitisedEndsMoveOnlyTheEndsWithTheGivenSigma) {
+TEST(Envelope, HandDigitisingRedrawsShortMarkingsThroughTheirNoisyClicks) {
   io::MapData map;
+  // 2000 straight dashes of three points (as the generated maps draw them) ...
   for (int k = 0; k < 2000; ++k)
     map.markings.push_back({static_cast<std::uint64_t>(k + 1), core::MarkingType::Dashed,
                             {{0.0, 4.0 * k}, {1.5, 4.0 * k}, {3.0, 4.0 * k}}});
-  const io::MapData noisy = withDigitisedEnds(map, 0.1, 3);
-  double sum2 = 0.0;
-  for (std::size_t k = 0; k < map.markings.size(); ++k) {
+  // ... a straight solid line of 100 m at 1 m steps, and a 12 m arc of radius 20 m.
+  core::Polyline2 straight, arc;
+  for (int i = 0; i <= 100; ++i) straight.emplace_back(static_cast<double>(i), -10.0);
+  for (int i = 0; i <= 12; ++i) arc.emplace_back(20.0 * std::cos(i / 20.0), -40.0 + 20.0 * std::sin(i / 20.0));
+  map.markings.push_back({9001, core::MarkingType::Solid, straight});
+  map.markings.push_back({9002, core::MarkingType::Solid, arc});
+  const DigitisingConfig config;  // σ 0.1 m, tolerance 0.05 m, markings up to 15 m redrawn
+  const io::MapData noisy = withHandDigitisedMarkings(map, config, 3);
+  ASSERT_EQ(noisy.markings.size(), map.markings.size());
+  double sum2 = 0.0, across2 = 0.0;
+  for (std::size_t k = 0; k < 2000; ++k) {
     const auto& a = map.markings[k].points;
     const auto& b = noisy.markings[k].points;
-    EXPECT_EQ(a[1], b[1]);  // interior points exact
+    ASSERT_EQ(b.size(), 2U) << "a straight dash is its two ends";
     sum2 += (a.front() - b.front()).squaredNorm() + (a.back() - b.back()).squaredNorm();
+    across2 += std::pow(0.5 * (b.front().y() + b.back().y()) - a[1].y(), 2);  // the dash's middle
   }
-  // 8000 coordinates: σ estimate within ~1 %.
+  // 8000 coordinates: σ within ~1 %; the middle of a dash is off by σ/√2 across (the mean
+  // of its two ends), no longer exact.
   EXPECT_NEAR(std::sqrt(sum2 / (4.0 * 2000.0)), 0.1, 0.004);
-  EXPECT_EQ(withDigitisedEnds(map, 0.1, 3).markings[7].points.front(), noisy.markings[7].points.front());
-  EXPECT_EQ(withDigitisedEnds(map, 0.0, 3).markings[7].points.front(), map.markings[7].points.front());
-  EXPECT_THROW(withDigitisedEnds(map, -0.1, 3), std::invalid_argument);
+  EXPECT_NEAR(std::sqrt(across2 / 2000.0), 0.1 / std::sqrt(2.0), 0.004);
+  // The long line keeps its interior; its ends move.
+  const auto& line_after = noisy.markings[2000].points;
+  ASSERT_EQ(line_after.size(), straight.size());
+  for (std::size_t i = 1; i + 1 < straight.size(); ++i) EXPECT_EQ(line_after[i], straight[i]);
+  EXPECT_NE(line_after.front(), straight.front());
+  // The arc (12 m, redrawn): clicked where it bends, a chord of sagitta 0.05 m on a 20 m
+  // circle spans 2.8 m, so 5-6 vertices; with (almost) no noise every drawn point lies within
+  // the tolerance of the redrawn polyline.
+  const core::Polyline2 redrawn = withHandDigitisedMarkings(map, DigitisingConfig{1e-9}, 3).markings[2001].points;
+  EXPECT_GE(redrawn.size(), 4U);
+  EXPECT_LE(redrawn.size(), 8U);
+  for (const Eigen::Vector2d& p : arc) {
+    double nearest = 1e9;
+    for (std::size_t i = 1; i < redrawn.size(); ++i) {
+      const Eigen::Vector2d ab = redrawn[i] - redrawn[i - 1];
+      const double u = std::clamp((p - redrawn[i - 1]).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+      nearest = std::min(nearest, (redrawn[i - 1] + u * ab - p).norm());
+    }
+    EXPECT_LE(nearest, 0.05 + 1e-6);
+  }
+  // Deterministic per seed; σ = 0 gives the map back; bad parameters are refused.
+  EXPECT_EQ(withHandDigitisedMarkings(map, config, 3).markings[7].points.front(), noisy.markings[7].points.front());
+  EXPECT_EQ(withHandDigitisedMarkings(map, DigitisingConfig{0.0}, 3).markings[7].points, map.markings[7].points);
+  EXPECT_THROW(withHandDigitisedMarkings(map, DigitisingConfig{-0.1}, 3), std::invalid_argument);
+  EXPECT_THROW(withHandDigitisedMarkings(map, DigitisingConfig{0.1, -0.05}, 3), std::invalid_argument);
 }
 
 TEST(Envelope, MapStylesChangeTheMapNotTheDrive) {

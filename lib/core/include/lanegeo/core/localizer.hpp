@@ -144,6 +144,7 @@ class Localizer {
     DcSacResult dcsac;
     std::vector<DalmrPoint> jump_check;
     std::vector<Association> jump_associations;
+    std::vector<std::pair<std::uint32_t, std::size_t>> line_counts;  // (map marking, landmarks)
   };
   Step& beginStep();
   void processFrame(const Frame& frame, Estimate& e);
@@ -164,6 +165,8 @@ class Localizer {
   /// Whether the recent frames' detections (the history, stacked at x̄) fit the map better
   /// under `jumped` than under x̄ (RelocalizationConfig::min_history_points).
   bool historyConfirms(const Pose2& jumped, const Step& s);
+  /// The map error share of the frame's line landmarks (CovarianceConfig::map_line_sigma_m).
+  void addLineMapError(Step& s);
   void moveTrack(const Pose2& world_correction);
   void solveWindow(const Frame& frame, Step& s, Estimate& e);
   void report(const Step& s, Estimate& e);
@@ -179,6 +182,7 @@ class Localizer {
   WindowGraph graph_;
   DetectionHistory history_;
   RepeatedObservations end_runs_;  // runs of frames that matched each map end
+  RepeatedObservations line_runs_;  // runs of frames that matched each map marking
   TrackingStateMachine machine_;
   bool has_last_ = false;
   double last_stamp_ = 0.0;

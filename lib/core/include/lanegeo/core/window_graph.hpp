@@ -101,6 +101,13 @@ struct WindowGraphConfig {
   // applies to them, and its marking ends as one 4-row block (EndSetResidual, every
   // preset); false: one block per landmark (the previous form, kept for the benchmark).
   bool compress_line_landmarks = true;
+  // The published covariance takes the line landmarks' residual scale into account: their
+  // covariances are multiplied by max(1, median(r²) / 0.455), r the whitened point-to-line
+  // residuals of the window at the solution (0.455: the median of χ²₁, so 1 when they are
+  // as large as their σ says; the median, so that wrong associations do not count). A map
+  // drawn worse than the landmarks' σ assume (Karlsruhe aerial: 0.12 m RMS at the true pose
+  // against 0.07 m on the generated maps) is then not believed more than it deserves.
+  bool report_residual_scale = true;
   WindowSolver solver = WindowSolver::DenseLm;
   int max_iterations = 6;                      // solver iterations (steps tried) per solve
   // Time limit per solve (s); 0 (default): none. max_iterations is the working bound;
@@ -233,12 +240,16 @@ class WindowGraph {
   void solveSelected(GraphSolveSummary& summary);
   void addWindowFactors(ceres::Problem& problem);
   void updateCovariance();
+  /// The line landmarks' residual scale at the solution (see report_residual_scale).
+  double residualScale();
 
   WindowGraphConfig config_;
   SlotRing<Frame> frames_;  // oldest first; slots reused (no allocation per frame)
   Eigen::Vector3d prior_mean_ = Eigen::Vector3d::Zero();
   Eigen::Matrix3d prior_info_ = Eigen::Matrix3d::Identity();
   Eigen::Matrix3d newest_covariance_ = Eigen::Matrix3d::Identity();
+  double reporting_scale_ = 1.0;  // of the landmark covariances in the published one
+  std::vector<double> scratch_r2_;  // squared whitened line residuals (residualScale)
   std::shared_ptr<WindowInlierSelector> selector_;
   // Per-solve buffers, kept to spare their allocations: the losses the solve's problem
   // borrows (reserved before the problem is built: the problem points into it), and H, b

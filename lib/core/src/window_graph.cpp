@@ -136,7 +136,8 @@ void WindowGraph::updateCovariance() {
 double WindowGraph::residualScale() {
   std::vector<double>& r2 = scratch_r2_;  // capacity kept between frames
   r2.clear();
-  for (const Frame& f : frames_) {
+  {
+    const Frame& f = frames_.back();  // the newest frame's (at most max_landmarks_per_frame)
     const double c = std::cos(f.x.z()), s = std::sin(f.x.z());
     for (const GraphLandmark& lm : f.landmarks) {
       if (lm.point_to_point || !config_.point_to_line) continue;

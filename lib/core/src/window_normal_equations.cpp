@@ -140,28 +140,27 @@ void addLandmarks(NormalEquations& ne, Eigen::Index block, const std::vector<Gra
   }
 }
 
-namespace {
-
-/// A factor of R residuals between pose blocks i and i + 1 (no loss).
-template <int R, class F>
-void addBetween(NormalEquations& ne, Eigen::Index i, const F& f, const Eigen::Vector3d& xi,
-                const Eigen::Vector3d& xj) {
-  Eigen::Matrix<double, R, 1> r;
-  Eigen::Matrix<double, R, 6> j;
-  differentiate<R, 2>(f, {&xi, &xj}, r, j);
-  ne.add<R, 2>(r, j, {i, i + 1}, nullptr);
-}
-
-}  // namespace
-
 void addOdometry(NormalEquations& ne, Eigen::Index i, const OdometryResidual& f,
                  const Eigen::Vector3d& xi, const Eigen::Vector3d& xj) {
-  addBetween<6>(ne, i, f, xi, xj);
+  Eigen::Matrix<double, 6, 1> r;
+  Eigen::Matrix<double, 6, 6> j;
+  differentiate<6, 2>(f, {&xi, &xj}, r, j);
+  ne.add<6, 2>(r, j, {i, i + 1}, nullptr);
 }
 
 void addNonholonomic(NormalEquations& ne, Eigen::Index i, const NonholonomicResidual& f,
                      const Eigen::Vector3d& xi, const Eigen::Vector3d& xj) {
-  addBetween<1>(ne, i, f, xi, xj);
+  // Closed form (one sin, one cos): r = k (-sin m dx + cos m dy), m = (θ_i + θ_j) / 2;
+  // ∂r/∂(x_i, y_i) = k (sin m, -cos m) = -∂r/∂(x_j, y_j), ∂r/∂θ_i = ∂r/∂θ_j =
+  // -k (cos m dx + sin m dy) / 2. The functor is what Ceres differentiates; the unit test
+  // holds the two together (window_normal_equations_test.cpp).
+  const double k = f.inverseSigma(), m = 0.5 * (xi.z() + xj.z());
+  const double c = std::cos(m), s = std::sin(m), dx = xj.x() - xi.x(), dy = xj.y() - xi.y();
+  const Eigen::Matrix<double, 1, 1> r(k * (-s * dx + c * dy));
+  const double dtheta = -0.5 * k * (c * dx + s * dy);
+  Eigen::Matrix<double, 1, 6> j;
+  j << k * s, -k * c, dtheta, -k * s, k * c, dtheta;
+  ne.add<1, 2>(r, j, {i, i + 1}, nullptr);
 }
 
 void addMotionPrior(NormalEquations& ne, Eigen::Index i, const MotionPriorResidual& f,

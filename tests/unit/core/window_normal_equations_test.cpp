@@ -68,6 +68,7 @@ TEST_P(NormalEquationsTest, EqualCeresEvaluationOfTheSameFactors) {
   const OdometryResidual odo01 = OdometryResidual::fromSigmas({1.25, 0.1}, 0.012, 0.1, 0.002);
   const OdometryResidual odo12 = OdometryResidual::fromSigmas({1.2, 0.15}, 0.018, 0.1, 0.002);
   const MotionPriorResidual motion(0.1, 0.1, 2.0, 0.5);
+  const NonholonomicResidual sideways01(0.1, 0.2), sideways12(0.1, 0.2);  // closed form against Ceres' autodiff
 
   for (const bool reporting : {false, true}) {
     ceres::Problem::Options po;
@@ -89,6 +90,8 @@ TEST_P(NormalEquationsTest, EqualCeresEvaluationOfTheSameFactors) {
     problem.AddResidualBlock(OdometryResidual::wrap(odo01), nullptr, x[0].data(), x[1].data());
     problem.AddResidualBlock(OdometryResidual::wrap(odo12), nullptr, x[1].data(), x[2].data());
     problem.AddResidualBlock(MotionPriorResidual::wrap(motion), nullptr, x[0].data(), x[1].data(), x[2].data());
+    problem.AddResidualBlock(NonholonomicResidual::wrap(sideways01), nullptr, x[0].data(), x[1].data());
+    problem.AddResidualBlock(NonholonomicResidual::wrap(sideways12), nullptr, x[1].data(), x[2].data());
     Eigen::MatrixXd h_ceres;
     Eigen::VectorXd b_ceres;
     ceresNormalEquations(problem, {x[0].data(), x[1].data(), x[2].data()}, h_ceres, b_ceres);
@@ -101,6 +104,8 @@ TEST_P(NormalEquationsTest, EqualCeresEvaluationOfTheSameFactors) {
     addOdometry(ne, 0, odo01, x[0], x[1]);
     addOdometry(ne, 1, odo12, x[1], x[2]);
     addMotionPrior(ne, 0, motion, x[0], x[1], x[2]);
+    addNonholonomic(ne, 0, sideways01, x[0], x[1]);
+    addNonholonomic(ne, 1, sideways12, x[1], x[2]);
     EXPECT_LT((h - h_ceres).norm(), 1e-9 * h_ceres.norm()) << "reporting " << reporting;
     EXPECT_LT((b - b_ceres).norm(), 1e-9 * (1.0 + b_ceres.norm())) << "reporting " << reporting;
   }

@@ -149,6 +149,7 @@ struct NonholonomicResidual {
     r[0] = T(inv_sigma_) * (-sin(mid) * (xj[0] - xi[0]) + cos(mid) * (xj[1] - xi[1]));
     return true;
   }
+  double inverseSigma() const { return inv_sigma_; }  // 1 / (σ_v · dt)
   static ceres::CostFunction* wrap(const NonholonomicResidual& f) {
     return new ceres::AutoDiffCostFunction<NonholonomicResidual, 1, 3, 3>(new NonholonomicResidual(f));
   }

@@ -103,10 +103,12 @@ struct WindowGraphConfig {
   bool compress_line_landmarks = true;
   // The published covariance takes the line landmarks' residual scale into account: their
   // covariances are multiplied by max(1, median(r²) / 0.455), r the whitened point-to-line
-  // residuals of the window at the solution (0.455: the median of χ²₁, so 1 when they are
-  // as large as their σ says; the median, so that wrong associations do not count). A map
-  // drawn worse than the landmarks' σ assume (Karlsruhe aerial: 0.12 m RMS at the true pose
-  // against 0.07 m on the generated maps) is then not believed more than it deserves.
+  // residuals of the newest frame at the solution (at least 10 of them; 0.455 is the median
+  // of χ²₁, so the factor is 1 when they are as large as their σ says; the median, so that
+  // wrong associations do not count). A map drawn worse than the landmarks' σ assume
+  // (Karlsruhe aerial: 0.12 m RMS at the true pose against 0.07 m on the generated maps) is
+  // then not believed more than it deserves. The whole window's residuals cost 5 % of the
+  // time per frame and measured the same.
   bool report_residual_scale = true;
   WindowSolver solver = WindowSolver::DenseLm;
   int max_iterations = 6;                      // solver iterations (steps tried) per solve

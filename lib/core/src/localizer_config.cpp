@@ -41,6 +41,11 @@ LocalizerConfig presetConfig(const std::string& name) {
   }
   if (name == "convex_relaxation") {  // needs lib/relax's selector (offline tools)
     c.graph.robust_loss = RobustLoss::ConvexRelaxation;
+    // Its SDP chooses the inliers without the non-holonomic prior, and the window solved
+    // with the prior from that choice jumped between the along-track aliases of HD roads:
+    // RPE 0.19-0.33 m on motorway and rural HD seeds 4-5 against 0.11-0.13 m without it
+    // (aerial: the same within 3 mm). The relaxation is compared without it (README.md).
+    c.graph.nonholonomic_sigma_mps = 0.0;
     return c;
   }
   std::string valid;

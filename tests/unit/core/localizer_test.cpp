@@ -39,6 +39,9 @@ TEST(Presets, WhatEachPresetSwitches) {
   EXPECT_TRUE(presetConfig("self_tuning_cov").covariance.enabled);
   EXPECT_EQ(presetConfig("dcs").graph.robust_loss, RobustLoss::Dcs);
   EXPECT_EQ(presetConfig("gnc").graph.robust_loss, RobustLoss::GncTls);
+  EXPECT_EQ(presetConfig("convex_relaxation").graph.robust_loss, RobustLoss::ConvexRelaxation);
+  EXPECT_DOUBLE_EQ(presetConfig("convex_relaxation").graph.nonholonomic_sigma_mps, 0.0);  // not in its SDP
+  EXPECT_DOUBLE_EQ(presetConfig("gnc").graph.nonholonomic_sigma_mps, presetConfig("self_tuning_cov").graph.nonholonomic_sigma_mps);
 }
 
 TEST(Presets, InvalidConfigThrowsNamingTheField) {

@@ -18,8 +18,8 @@
 # Then the aerial maps digitised by their clicked ends (sim/map_digitising.hpp) and the
 # short markings' map error in the published covariance (covariance.map_line_sigma_m
 # 0.06, graph.report_residual_scale): moved in EllipseShareEverySeed on karlsruhe_slow,
-# rural and town_rural aerial (0.908-0.948, 0.904-0.988, 0.931-0.975) and EllipseShareMedian
-# on karlsruhe_slow and rural aerial (0.923, 0.945); moved out AerialRpeEverySeed/
+# rural and town_rural aerial (0.908-0.954, 0.904-0.988, 0.931-0.975) and EllipseShareMedian
+# on karlsruhe_slow and rural aerial (0.924, 0.946); moved out AerialRpeEverySeed/
 # karlsruhe_slow_aerial (seed 3: 0.061 m).
 # They run in `make test`
 # (multi_seed_regression); every other check is a target (multi_seed_regression_targets,

@@ -171,7 +171,7 @@ localizer:
     motion_prior_sigma_lateral_mps2: 0.5    # m/s², its sideways component; <= 0: the same as the forward
     nonholonomic_sigma_mps: 0.2             # m/s, sideways speed of a step between frames (a car does not slip sideways); <= 0 disables it
     point_to_line: true                     # Eq. 1 projected on the marking normal
-    report_residual_scale: true             # published covariance: line landmarks' covariances times max(1, median(r²) / 0.455) of the window's residuals
+    report_residual_scale: true             # published covariance: line landmarks' covariances times max(1, median(r²) / 0.455) of the newest frame's residuals
     max_landmarks_per_frame: 40             # associations kept per frame (uniform subsample)
     robust_loss: none                       # none | huber | dcs | gnc_tls | convex_relaxation (offline only)
     huber_delta_sigma: 2.0                  # whitened units, Huber threshold

@@ -224,10 +224,11 @@ void Localizer::addLineMapError(Step& s) {
 
 bool Localizer::historyConfirms(const Pose2& jumped, const Step& s) {
   const RelocalizationConfig& rl = config_.relocalization;
+  if (rl.min_history_points == 0) return true;  // no test
   std::vector<DalmrPoint>& older = scratch_.jump_check;  // capacity kept between frames
   older.clear();
   history_.appendStacked(s.predicted, config_.history.max_submap_points, older);
-  if (rl.min_history_points == 0 || older.size() < rl.min_history_points) return true;
+  if (older.size() < rl.min_history_points) return true;
   const double tau = config_.dcsac.inlier_threshold_m, cos_min = associationMinAbsCos(config_.dcsac);
   double stay = 1.0, moved = 1.0;
   associateNearest(older, local_map_, s.predicted, tau, &stay, cos_min, scratch_.jump_associations);

@@ -116,9 +116,9 @@ void WindowGraph::updateCovariance() {
   // H of the window's factors at the solution (window_normal_equations.hpp) with the
   // reporting covariances of the landmarks (GraphLandmark::reported_extra_variance_m2).
   const auto n = static_cast<Eigen::Index>(frames_.size());
-  reporting_scale_ = config_.report_residual_scale ? residualScale() : 1.0;
+  const double scale = config_.report_residual_scale ? residualScale() : 1.0;
   detail::NormalEquations ne(n, scratch_h_, nullptr);
-  accumulateWindow(ne, true);
+  accumulateWindow(ne, true, scale);
   Eigen::MatrixXd& h = scratch_h_;
   h.diagonal().array() += 1e-12;
   // Only the newest pose's block of H⁻¹: the last three columns of the identity (buffers

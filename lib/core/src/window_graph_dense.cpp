@@ -45,14 +45,14 @@ double WindowGraph::solveOnce(int* iterations, bool* usable) {
   return config_.solver == WindowSolver::Ceres ? solveCeres(iterations, usable) : solveDense(iterations, usable);
 }
 
-void WindowGraph::accumulateWindow(detail::NormalEquations& ne, bool reporting) const {
+void WindowGraph::accumulateWindow(detail::NormalEquations& ne, bool reporting, double reporting_scale) const {
   const auto n = static_cast<Eigen::Index>(frames_.size());
   ne.addPosePrior(0, prior_mean_, prior_info_, frames_[0].x);
   const Eigen::Matrix3d abs_info = detail::absolutePriorInfo(config_);
   for (Eigen::Index k = 0; k < n; ++k) {
     const Frame& f = frames_[static_cast<std::size_t>(k)];
     ne.addPosePrior(k, toVector(f.odometry), abs_info, f.x);
-    detail::addLandmarks(ne, k, f.landmarks, config_, reporting, f.x, reporting ? reporting_scale_ : 1.0);
+    detail::addLandmarks(ne, k, f.landmarks, config_, reporting, f.x, reporting_scale);
     if (k + 1 >= n) continue;
     const Frame& g = frames_[static_cast<std::size_t>(k + 1)];
     detail::addOdometry(ne, k, detail::odometryFactor(f.odometry, g.odometry, config_), f.x, g.x);

@@ -6,15 +6,10 @@
 #include <vector>
 
 #include "lanegeo/sim/rng.hpp"
+#include "polyline_ops.hpp"
 
 namespace lanegeo::sim {
 namespace {
-
-double lengthOf(const core::Polyline2& line) {
-  double length = 0.0;
-  for (std::size_t k = 1; k < line.size(); ++k) length += (line[k] - line[k - 1]).norm();
-  return length;
-}
 
 /// Whether every point strictly between `from` and `to` lies within `tolerance_m` of the
 /// straight line from line[from] to line[to].
@@ -55,7 +50,7 @@ io::MapData withHandDigitisedMarkings(io::MapData map, const DigitisingConfig& c
   Rng rng = makeRng(seed, RngStream::MapDigitising);
   for (core::MapMarking& m : map.markings) {
     if (m.points.size() < 2) continue;
-    if (lengthOf(m.points) > config.max_redrawn_length_m) {  // a long line: its two ends
+    if (geom::length(m.points) > config.max_redrawn_length_m) {  // a long line: its two ends
       for (Eigen::Vector2d* end : {&m.points.front(), &m.points.back()}) *end += rng.normal2(config.sigma_m);
       continue;
     }

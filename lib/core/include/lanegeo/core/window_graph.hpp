@@ -235,9 +235,10 @@ class WindowGraph {
   double solveCeres(int* iterations, bool* usable);
   double solveDense(int* iterations, bool* usable);
   /// Every factor of the window at the current estimates into `ne`: the gauge prior, each
-  /// frame's absolute prior and landmarks, the odometry and motion priors between frames
-  /// (`reporting`: the landmarks' reporting covariances, for the published covariance).
-  void accumulateWindow(detail::NormalEquations& ne, bool reporting) const;
+  /// frame's absolute prior and landmarks, the odometry, non-holonomic and motion priors
+  /// between frames (`reporting`: the landmarks' reporting covariances, their covariances
+  /// times `reporting_scale`, for the published covariance).
+  void accumulateWindow(detail::NormalEquations& ne, bool reporting, double reporting_scale = 1.0) const;
   void solveGnc(GraphSolveSummary& summary);
   void solveSelected(GraphSolveSummary& summary);
   void addWindowFactors(ceres::Problem& problem);
@@ -250,7 +251,6 @@ class WindowGraph {
   Eigen::Vector3d prior_mean_ = Eigen::Vector3d::Zero();
   Eigen::Matrix3d prior_info_ = Eigen::Matrix3d::Identity();
   Eigen::Matrix3d newest_covariance_ = Eigen::Matrix3d::Identity();
-  double reporting_scale_ = 1.0;  // of the landmark covariances in the published one
   std::vector<double> scratch_r2_;  // squared whitened line residuals (residualScale)
   std::shared_ptr<WindowInlierSelector> selector_;
   // Per-solve buffers, kept to spare their allocations: the losses the solve's problem

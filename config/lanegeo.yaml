@@ -155,7 +155,7 @@ localizer:
     initial_sigma_yaw_rad: 0.02             # rad, used while the window fills
     detection_sigma_m: 0.05                 # m, detector point noise added to Σ_ik
     fixed_sigma_m: 0.10                     # m, landmark sigma when adjustment is disabled
-    map_line_sigma_m: 0.06                  # m, error across a short map marking (≤ the map's max_dash_length_m), in the published covariance only (its k landmarks of the j-th frame in a row: k·j·σ² each); 0: none
+    map_line_sigma_m: 0.08                  # m, offset across a short map marking (≤ the map's max_dash_length_m), in the published covariance only: one offset shared by all its landmarks in the window; 0: none
 
   # WindowGraphConfig (paper Eqs. 1-3)
   graph:
@@ -170,8 +170,10 @@ localizer:
     motion_prior_sigma_accel_mps2: 2.0      # m/s², motion-smoothness prior, forward; <= 0 disables it
     motion_prior_sigma_lateral_mps2: 0.5    # m/s², its sideways component; <= 0: the same as the forward
     nonholonomic_sigma_mps: 0.2             # m/s, sideways speed of a step between frames (a car does not slip sideways); <= 0 disables it
+    nonholonomic_report_sigma_mps: 0.05     # m/s, the slip the car has, in the published covariance only (at most nonholonomic_sigma_mps; 0: none)
     point_to_line: true                     # Eq. 1 projected on the marking normal
-    report_residual_scale: true             # published covariance: line landmarks' covariances times max(1, median(r²) / 0.455) of the newest frame's residuals
+    report_residual_scale: true             # published covariance (the sandwich H⁻¹ M H⁻¹): landmarks' noise = covariance times max(floor, median(r²) / 0.455) of the newest frame's line residuals
+    report_residual_scale_floor: 0.25       # lowest factor of report_residual_scale
     max_landmarks_per_frame: 40             # associations kept per frame (uniform subsample)
     robust_loss: none                       # none | huber | dcs | gnc_tls | convex_relaxation (offline only)
     huber_delta_sigma: 2.0                  # whitened units, Huber threshold
@@ -198,8 +200,7 @@ localizer:
     continuation_max_gap_m: 15.0            # m, farthest end facing another across a gap on its line
     continuation_lateral_m: 0.3             # m, largest offset of that end from the line
     gap_tolerance_m: 0.5                    # m, |map gap - detected gap| for a facing pair to be used
-    position_sigma_m: 0.10                  # m, how far a matched end may lie from where the map draws it (each axis); in the published covariance the j-th frame in a row matching one end adds j·σ²
-    repeat_memory_s: 3.0                    # s, an end unseen this long starts a new run of frames
+    position_sigma_m: 0.10                  # m, how far a matched end may lie from where the map draws it (each axis); in the published covariance one offset of the end shared by all its landmarks in the window
 
   # RelocalizationConfig: a confident DC-SAC jump moves the whole window
   relocalization:

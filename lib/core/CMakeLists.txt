@@ -6,7 +6,6 @@ add_library(lanegeo_core
   src/dc_sac_association.cpp
   src/estimate.cpp
   src/lane_map.cpp
-  src/repeated_observations.cpp
   src/local_map.cpp
   src/marking_ends.cpp
   src/localizer.cpp

@@ -25,8 +25,6 @@ Localizer::Localizer(LocalizerConfig config, std::uint64_t seed)
       rng_(seed),
       graph_(config_.graph),
       history_(config_.history),
-      end_runs_(config_.ends.repeat_memory_s),
-      line_runs_(config_.ends.repeat_memory_s),
       machine_(config_.state),
       frames_since_attempt_(config_.reacquisition.period_frames) {
   validateConfig(config_);
@@ -39,8 +37,6 @@ void Localizer::reset() {
   corrections_.clear();
   graph_.clear();
   history_.clear();
-  end_runs_.clear();
-  line_runs_.clear();
   machine_.reset();
   has_last_ = false;
   jump_frames_ = 0;

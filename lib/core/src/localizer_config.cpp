@@ -111,6 +111,8 @@ void validateGraph(const WindowGraphConfig& g) {
   require(std::isfinite(g.motion_prior_sigma_lateral_mps2), "graph.motion_prior_sigma_lateral_mps2",
           "must be finite (<= 0: graph.motion_prior_sigma_accel_mps2)");
   require(std::isfinite(g.nonholonomic_sigma_mps), "graph.nonholonomic_sigma_mps", "must be finite (<= 0 disables it)");
+  require(finiteNonNeg(g.nonholonomic_report_sigma_mps), "graph.nonholonomic_report_sigma_mps", "must be >= 0");
+  require(finitePos(g.report_residual_scale_floor), "graph.report_residual_scale_floor", "must be > 0");
   require(g.max_landmarks_per_frame >= 1, "graph.max_landmarks_per_frame", "must be >= 1");
   require(g.robust_loss == RobustLoss::None || g.robust_loss == RobustLoss::Huber ||
               g.robust_loss == RobustLoss::Dcs || g.robust_loss == RobustLoss::GncTls ||
@@ -140,7 +142,6 @@ void validateEnds(const MarkingEndConfig& e) {
   require(finiteNonNeg(e.continuation_max_gap_m), "ends.continuation_max_gap_m", "must be >= 0");
   require(finiteNonNeg(e.gap_tolerance_m), "ends.gap_tolerance_m", "must be >= 0");
   require(finiteNonNeg(e.position_sigma_m), "ends.position_sigma_m", "must be >= 0");
-  require(finiteNonNeg(e.repeat_memory_s), "ends.repeat_memory_s", "must be >= 0");
 }
 
 void validateStateAndInput(const StateConfig& s, const InputConfig& in) {

@@ -167,15 +167,12 @@ void Localizer::addLandmarks(const DcSacResult& r, Step& s, Estimate& e) {
   Scratch& sc = scratch_;
   detectedEnds(s.det.clean_polylines, s.det.types, config_.ends, sc.ends, sc.detected_ends);
   matchEnds(sc.detected_ends, s.initial, *map_, config_.ends, sc.ends, sc.end_matches);
-  const double end_var = config_.ends.position_sigma_m * config_.ends.position_sigma_m;
-  end_runs_.beginFrame(s.stamp);
   for (const EndMatch& m : sc.end_matches) {
     GraphLandmark lm;
     lm.detection = m.detection;
     lm.landmark = m.landmark;
-    const auto run = static_cast<double>(end_runs_.observe(m.landmark, s.stamp));
     lm.covariance = covarianceOf(m.detection);
-    lm.reported_extra_variance_m2 = run * end_var;
+    lm.map_offset_sigma_m = config_.ends.position_sigma_m;
     lm.point_to_point = true;
     s.landmarks.push_back(lm);
     ++e.counts.end_landmarks;
@@ -196,29 +193,14 @@ void Localizer::relocalizeIfConfident(const DcSacResult& r, Step& s, Estimate& e
 }
 
 void Localizer::addLineMapError(Step& s) {
+  // A short marking (at most max_dash_length_m: a dash, placed by its two clicked ends) is
+  // drawn off by one offset for all its points; a long line is drawn along its length.
   const double sigma = config_.covariance.map_line_sigma_m;
   if (!(sigma > 0.0)) return;
-  auto& counts = scratch_.line_counts;  // distinct markings of the frame: few, linear search
-  counts.clear();
-  for (const GraphLandmark& lm : s.landmarks) {
-    auto it = std::find_if(counts.begin(), counts.end(), [&](const auto& c) { return c.first == lm.map_marking; });
-    if (it == counts.end()) counts.emplace_back(lm.map_marking, 1);
-    else ++it->second;
-  }
-  line_runs_.beginFrame(s.stamp);
   const double short_points = map_->config().max_dash_length_m / map_->config().dalmr.resample_step_m;
-  for (auto& [marking, k] : counts) {
-    const MapMarkingInfo& info = map_->markings()[marking];
-    if (static_cast<double>(info.point_count) > short_points) {  // a long line: drawn along its length
-      k = 0;
-      continue;
-    }
-    const auto run = line_runs_.observe(map_->points()[info.first_point].position, s.stamp);
-    k *= run;  // k · j
-  }
   for (GraphLandmark& lm : s.landmarks) {
-    const auto it = std::find_if(counts.begin(), counts.end(), [&](const auto& c) { return c.first == lm.map_marking; });
-    lm.reported_extra_variance_m2 = static_cast<double>(it->second) * sigma * sigma;
+    const MapMarkingInfo& info = map_->markings()[lm.map_marking];
+    if (static_cast<double>(info.point_count) <= short_points) lm.map_offset_sigma_m = sigma;
   }
 }
 

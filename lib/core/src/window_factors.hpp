@@ -37,10 +37,19 @@ inline std::optional<MotionPriorResidual> motionFactor(double t0, double t1, dou
 }
 
 /// The non-holonomic prior between frames stamped t0 < t1, when it applies.
-inline std::optional<NonholonomicResidual> nonholonomicFactor(double t0, double t1, const WindowGraphConfig& c) {
+/// The non-holonomic prior between frames at t0 and t1; `spread`: as the published
+/// covariance's spread M counts it (window_graph.hpp, report_residual_scale), its whitened
+/// Jacobian times σ_r / σ (σ_r = nonholonomic_report_sigma_mps, the slip the car has, σ what
+/// the solve allows), so built with σ² / σ_r in place of σ; none when σ_r is 0.
+inline std::optional<NonholonomicResidual> nonholonomicFactor(double t0, double t1, const WindowGraphConfig& c,
+                                                             bool spread = false) {
   const double dt = t1 - t0;
-  if (c.nonholonomic_sigma_mps <= 0.0 || dt <= 1e-3) return std::nullopt;
-  return NonholonomicResidual(dt, c.nonholonomic_sigma_mps);
+  const double sigma = c.nonholonomic_sigma_mps;
+  if (sigma <= 0.0 || dt <= 1e-3) return std::nullopt;
+  if (!spread) return NonholonomicResidual(dt, sigma);
+  const double report = std::min(c.nonholonomic_report_sigma_mps, sigma);
+  if (!(report > 0.0)) return std::nullopt;
+  return NonholonomicResidual(dt, sigma * sigma / report);
 }
 
 }  // namespace lanegeo::core::detail

@@ -67,7 +67,7 @@ void WindowGraph::marginalizeOldest() {
   detail::NormalEquations ne(2, scratch_h_, &scratch_b_);
   ne.addPosePrior(0, prior_mean_, prior_info_, f1.x);
   ne.addPosePrior(0, toVector(f1.odometry), detail::absolutePriorInfo(config_), f1.x);
-  detail::addLandmarks(ne, 0, f1.landmarks, config_, false, f1.x);
+  detail::addLandmarks(ne, 0, f1.landmarks, config_, f1.x);
   detail::addOdometry(ne, 0, detail::odometryFactor(f1.odometry, f2.odometry, config_), f1.x, f2.x);
   if (const auto nh = detail::nonholonomicFactor(f1.stamp, f2.stamp, config_))
     detail::addNonholonomic(ne, 0, *nh, f1.x, f2.x);
@@ -113,24 +113,55 @@ GraphSolveSummary WindowGraph::solve() {
 }
 
 void WindowGraph::updateCovariance() {
-  // H of the window's factors at the solution (window_normal_equations.hpp) with the
-  // reporting covariances of the landmarks (GraphLandmark::reported_extra_variance_m2).
+  // The sandwich H⁻¹ M H⁻¹ of the newest pose (window_graph.hpp, report_residual_scale): H
+  // of the solve's weights at the solution, M the spread those weights give the noise the
+  // factors have (window_normal_equations.hpp, LandmarkSpread), plus the map features'
+  // shared offsets.
   const auto n = static_cast<Eigen::Index>(frames_.size());
+  scratch_shifts_.clear();
   const double scale = config_.report_residual_scale ? residualScale() : 1.0;
-  detail::NormalEquations ne(n, scratch_h_, nullptr);
-  accumulateWindow(ne, true, scale);
+  {
+    detail::NormalEquations h(n, scratch_h_, nullptr);
+    detail::NormalEquations m(n, scratch_m_, nullptr);
+    detail::NormalEquations lines(n, scratch_lines_, nullptr);
+    const Spread spread{m, lines, scale, scratch_shifts_};
+    accumulateWindow(h, &spread);
+  }
+  scratch_h_ += scratch_lines_;
+  scratch_m_ += scale * scratch_lines_;
   Eigen::MatrixXd& h = scratch_h_;
   h.diagonal().array() += 1e-12;
-  // Only the newest pose's block of H⁻¹: the last three columns of the identity (buffers
+  // Only the newest pose's rows of H⁻¹: the last three columns of the identity (buffers
   // kept between frames: no allocation while the window's size stays).
   DenseScratch& d = dense_;
   d.rhs.setZero(3 * n, 3);
   d.rhs.bottomRows<3>().setIdentity();
   d.ldlt.compute(h);
   d.cols = d.rhs;
-  d.ldlt.solveInPlace(d.cols);
-  const Eigen::Matrix3d c = d.cols.bottomRows<3>();
+  d.ldlt.solveInPlace(d.cols);  // H⁻¹'s last three columns (H symmetric: its last rows too)
+  d.spread.noalias() = scratch_m_ * d.cols;
+  Eigen::Matrix3d c = d.cols.transpose() * d.spread;
+  addSharedMapOffsets(c);
   if (c.allFinite()) newest_covariance_ = 0.5 * (c + c.transpose());
+}
+
+void WindowGraph::addSharedMapOffsets(Eigen::Matrix3d& c) {
+  // A map feature drawn off by δ is off by δ for every landmark matched to it, in every
+  // frame: the solve's gradient moves by Σ response · δ and the newest pose by u δ,
+  // u = Σ (H⁻¹'s rows of the landmark's pose)ᵀ · response, so its covariance gains σ² u uᵀ
+  // per feature.
+  std::vector<detail::MapShift>& shifts = scratch_shifts_;
+  std::sort(shifts.begin(), shifts.end(),
+            [](const detail::MapShift& a, const detail::MapShift& b) { return a.key < b.key; });
+  const DenseScratch& d = dense_;
+  for (std::size_t a = 0; a < shifts.size();) {
+    Eigen::Matrix<double, 3, 2> u = Eigen::Matrix<double, 3, 2>::Zero();
+    std::size_t b = a;
+    for (; b < shifts.size() && shifts[b].key == shifts[a].key; ++b)
+      u.noalias() += d.cols.block<3, 3>(3 * shifts[b].block, 0).transpose() * shifts[b].response;
+    c.noalias() += shifts[a].sigma_m * shifts[a].sigma_m * u * u.transpose();
+    a = b;
+  }
 }
 
 double WindowGraph::residualScale() {
@@ -149,7 +180,7 @@ double WindowGraph::residualScale() {
   if (r2.size() < 10) return 1.0;  // too few to tell
   auto mid = r2.begin() + static_cast<std::ptrdiff_t>(r2.size() / 2);
   std::nth_element(r2.begin(), mid, r2.end());
-  return std::max(1.0, *mid / 0.455);
+  return std::max(config_.report_residual_scale_floor, *mid / 0.455);
 }
 
 void WindowGraph::setGaugePrior(const Pose2& mean, const Eigen::Matrix3d& covariance) {

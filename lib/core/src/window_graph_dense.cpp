@@ -19,6 +19,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "lanegeo/core/window_graph.hpp"
 #include "step_clock.hpp"
@@ -45,24 +46,39 @@ double WindowGraph::solveOnce(int* iterations, bool* usable) {
   return config_.solver == WindowSolver::Ceres ? solveCeres(iterations, usable) : solveDense(iterations, usable);
 }
 
-void WindowGraph::accumulateWindow(detail::NormalEquations& ne, bool reporting, double reporting_scale) const {
+void WindowGraph::accumulateWindow(detail::NormalEquations& ne, const Spread* spread) const {
+  // With a spread, every factor whose noise M counts as the solve models it goes into M as
+  // into H (mirrored); the landmarks and the non-holonomic prior add their own terms to M.
+  detail::NormalEquations* const m = spread != nullptr ? &spread->m : nullptr;
+  std::optional<detail::LandmarkSpread> landmarks_spread;
+  if (m != nullptr)
+    landmarks_spread.emplace(detail::LandmarkSpread{*m, spread->lines, std::sqrt(spread->reporting_scale), spread->shifts});
+  ne.mirror(m);
   const auto n = static_cast<Eigen::Index>(frames_.size());
   ne.addPosePrior(0, prior_mean_, prior_info_, frames_[0].x);
   const Eigen::Matrix3d abs_info = detail::absolutePriorInfo(config_);
   for (Eigen::Index k = 0; k < n; ++k) {
     const Frame& f = frames_[static_cast<std::size_t>(k)];
     ne.addPosePrior(k, toVector(f.odometry), abs_info, f.x);
-    detail::addLandmarks(ne, k, f.landmarks, config_, reporting, f.x, reporting_scale);
+    ne.mirror(nullptr);
+    detail::addLandmarks(ne, k, f.landmarks, config_, f.x, landmarks_spread ? &*landmarks_spread : nullptr);
+    ne.mirror(m);
     if (k + 1 >= n) continue;
     const Frame& g = frames_[static_cast<std::size_t>(k + 1)];
     detail::addOdometry(ne, k, detail::odometryFactor(f.odometry, g.odometry, config_), f.x, g.x);
+    ne.mirror(nullptr);
     if (const auto nh = detail::nonholonomicFactor(f.stamp, g.stamp, config_))
       detail::addNonholonomic(ne, k, *nh, f.x, g.x);
+    if (m != nullptr)
+      if (const auto nh = detail::nonholonomicFactor(f.stamp, g.stamp, config_, true))
+        detail::addNonholonomic(*m, k, *nh, f.x, g.x);
+    ne.mirror(m);
     if (k + 2 >= n) continue;
     const Frame& h = frames_[static_cast<std::size_t>(k + 2)];
-    if (const auto m = detail::motionFactor(f.stamp, g.stamp, h.stamp, config_))
-      detail::addMotionPrior(ne, k, *m, f.x, g.x, h.x);
+    if (const auto mp = detail::motionFactor(f.stamp, g.stamp, h.stamp, config_))
+      detail::addMotionPrior(ne, k, *mp, f.x, g.x, h.x);
   }
+  ne.mirror(nullptr);
 }
 
 double WindowGraph::solveDense(int* iterations, bool* usable) {
@@ -72,7 +88,7 @@ double WindowGraph::solveDense(int* iterations, bool* usable) {
   double cost = 0.0;
   {
     detail::NormalEquations ne(n, d.h, &d.b, &cost);
-    accumulateWindow(ne, false);
+    accumulateWindow(ne);
   }
   *iterations += 1;  // iteration 0, the evaluation at the start (as Ceres counts)
   double mu = kInitialRadius;
@@ -107,7 +123,7 @@ double WindowGraph::solveDense(int* iterations, bool* usable) {
     double trial_cost = 0.0;
     {
       detail::NormalEquations ne(n, d.h_trial, &d.b_trial, &trial_cost);
-      accumulateWindow(ne, false);
+      accumulateWindow(ne);
     }
     const double quality = model_decrease > 0.0 ? (cost - trial_cost) / model_decrease : -1.0;
     if (std::isfinite(trial_cost) && quality > kMinRelativeDecrease) {

@@ -3,6 +3,7 @@
 #include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 namespace lanegeo::core::detail {
 
@@ -27,6 +28,16 @@ void differentiate(const F& f, const std::array<const Eigen::Vector3d*, NB>& x,
     r(i) = out[i].a;
     j.row(i) = out[i].v.transpose();
   }
+}
+
+/// ρ' of the landmark's loss at the squared whitened residual (1 without a loss): its weight
+/// in the solve's Gauss-Newton step.
+double lossWeight(LandmarkLoss& loss, double squared) {
+  const ceres::LossFunction* f = loss.get();
+  if (f == nullptr) return 1.0;
+  double rho[3];
+  f->Evaluate(squared, rho);
+  return std::max(rho[1], 0.0);
 }
 
 }  // namespace
@@ -63,8 +74,9 @@ void NormalEquations::add(const Eigen::Matrix<double, R, 1>& r, const Eigen::Mat
     const Eigen::Index bp = 3 * blocks[static_cast<std::size_t>(p)];
     for (int q = 0; q < NB; ++q) {
       const Eigen::Index bq = 3 * blocks[static_cast<std::size_t>(q)];
-      h_.block<3, 3>(bp, bq).noalias() += jc.template middleCols<3>(3 * p).transpose() *
-                                          jc.template middleCols<3>(3 * q);
+      const Eigen::Matrix3d term = jc.template middleCols<3>(3 * p).transpose() * jc.template middleCols<3>(3 * q);
+      h_.block<3, 3>(bp, bq) += term;
+      if (mirror_ != nullptr) mirror_->h_.block<3, 3>(bp, bq) += term;
     }
     if (b_ != nullptr) b_->segment<3>(bp).noalias() += jc.template middleCols<3>(3 * p).transpose() * rc;
   }
@@ -75,6 +87,7 @@ void NormalEquations::addPosePrior(Eigen::Index block, const Eigen::Vector3d& me
   // PosePriorResidual: J = L (the wrapped yaw difference has derivative 1), so JᵀJ = LᵀL = Λ.
   const Eigen::Matrix3d sym = 0.5 * (info + info.transpose());
   h_.block<3, 3>(3 * block, 3 * block) += sym;
+  if (mirror_ != nullptr) mirror_->h_.block<3, 3>(3 * block, 3 * block) += sym;
   if (b_ == nullptr && cost_ == nullptr) return;
   const double dyaw = std::atan2(std::sin(x.z() - mean.z()), std::cos(x.z() - mean.z()));
   const Eigen::Vector3d e(x.x() - mean.x(), x.y() - mean.y(), dyaw);
@@ -112,31 +125,63 @@ ceres::LossFunction* LandmarkLoss::get() {
   return nullptr;
 }
 
+namespace {
+
+/// A map feature's key: a line's map marking; an end's exact map position, mixed into 63 bits.
+std::uint64_t featureKey(const GraphLandmark& lm, bool end) {
+  if (!end) return static_cast<std::uint64_t>(lm.map_marking) << 1U;
+  std::uint64_t bx = 0, by = 0;
+  std::memcpy(&bx, &lm.landmark.x(), sizeof bx);
+  std::memcpy(&by, &lm.landmark.y(), sizeof by);
+  return (((bx * 0x9E3779B97F4A7C15ULL) ^ (by + 0x632BE59BD9B4E019ULL + (bx << 6U) + (bx >> 2U))) << 1U) | 1U;
+}
+
+}  // namespace
+
 void addLandmarks(NormalEquations& ne, Eigen::Index block, const std::vector<GraphLandmark>& landmarks,
-                  const WindowGraphConfig& config, bool reporting, const Eigen::Vector3d& x,
-                  double reporting_scale) {
+                  const WindowGraphConfig& config, const Eigen::Vector3d& x, const LandmarkSpread* spread) {
   const double c = std::cos(x.z()), s = std::sin(x.z());
   for (const GraphLandmark& lm : landmarks) {
     LandmarkLoss loss(lm, config);
-    const Eigen::Matrix2d cov =
-        reporting ? Eigen::Matrix2d(reporting_scale * lm.covariance +
-                                    lm.reported_extra_variance_m2 * Eigen::Matrix2d::Identity())
-                  : lm.covariance;
     Eigen::Matrix<double, 2, 3> de;
     const Eigen::Vector2d e = landmarkError(lm.detection, lm.landmark, x.data(), c, s, &de);  // Eq. 1
-    if (config.point_to_line && !lm.point_to_point) {  // PointToLineResidual
+    const bool end = !config.point_to_line || lm.point_to_point;
+    const bool shifts = spread != nullptr && lm.map_offset_sigma_m > 0.0;
+    detail::MapShift shift;
+    if (!end) {  // PointToLineResidual: r = nᵀe / σ
       const Eigen::Vector2d n = lm.normal.normalized();
-      const double inv_sigma = 1.0 / lineSigma(n, cov);
+      const double inv_sigma = 1.0 / lineSigma(n, lm.covariance);
       const Eigen::Matrix<double, 1, 1> r(inv_sigma * n.dot(e));
       const Eigen::Matrix<double, 1, 3> j = inv_sigma * n.transpose() * de;
-      ne.add<1, 1>(r, j, {block}, loss.get());
-      continue;
+      double w = 1.0;
+      if (spread == nullptr) {
+        ne.add<1, 1>(r, j, {block}, loss.get());
+        continue;
+      }
+      if (loss.get() == nullptr) {  // J̃ᵀJ̃ in H and f J̃ᵀJ̃ in M: once, into `lines`
+        spread->lines.add<1, 1>(r, j, {block}, nullptr);
+      } else {
+        ne.add<1, 1>(r, j, {block}, loss.get());
+        w = lossWeight(loss, r.squaredNorm());
+        spread->m.add<1, 1>(r, Eigen::Matrix<double, 1, 3>(w * spread->root_scale * j), {block}, nullptr);
+      }
+      if (!shifts) continue;
+      shift.response.col(0) = -w * inv_sigma * j.transpose();  // the marking moved by δ n: ∂r/∂δ = -1/σ
+    } else {  // PointToPointResidual: r = L e with LᵀL = Σ_s⁻¹
+      const Eigen::Matrix2d l = sqrtInformation(lm.covariance);
+      const Eigen::Vector2d r = l * e;
+      const Eigen::Matrix<double, 2, 3> j = l * de;
+      ne.add<2, 1>(r, j, {block}, loss.get());
+      if (spread == nullptr) continue;
+      const double w = lossWeight(loss, r.squaredNorm());
+      spread->m.add<2, 1>(r, Eigen::Matrix<double, 2, 3>(w * spread->root_scale * j), {block}, nullptr);
+      if (!shifts) continue;
+      shift.response.noalias() = -w * j.transpose() * l;  // the end moved by δ: ∂r/∂δ = -L
     }
-    // PointToPointResidual: r = L e with LᵀL = Σ⁻¹.
-    const Eigen::Matrix2d l = sqrtInformation(cov);
-    const Eigen::Vector2d r = l * e;
-    const Eigen::Matrix<double, 2, 3> j = l * de;
-    ne.add<2, 1>(r, j, {block}, loss.get());
+    shift.key = featureKey(lm, end);
+    shift.block = block;
+    shift.sigma_m = lm.map_offset_sigma_m;
+    spread->shifts.push_back(shift);
   }
 }
 

@@ -14,6 +14,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <cstdint>
 #include <vector>
 
 #include "lanegeo/core/residuals.hpp"
@@ -37,19 +38,37 @@ class NormalEquations {
   /// A Gaussian prior on one pose: r = L e, e = x - mean with the yaw wrapped, LᵀL = info.
   void addPosePrior(Eigen::Index block, const Eigen::Vector3d& mean, const Eigen::Matrix3d& info,
                     const Eigen::Vector3d& x);
+  /// While set, every term added to H is also added to `other`'s H (nullptr: none): a factor
+  /// evaluated once for two sums.
+  void mirror(NormalEquations* other) { mirror_ = other; }
 
  private:
   Eigen::MatrixXd& h_;
   Eigen::VectorXd* b_;
   double* cost_;
+  NormalEquations* mirror_ = nullptr;
 };
 
-/// Eq. 1 of a frame's landmarks in pose block `block` at x, each with its loss;
-/// `reporting`: their covariances times `reporting_scale`, plus reported_extra_variance_m2
-/// (the published covariance).
+/// What the published covariance's sandwich H⁻¹ M H⁻¹ needs of the landmarks besides H
+/// (WindowGraph::updateCovariance): into `m` the spread the solve's weights give the noise
+/// Σ_r = f Σ_s, M = Σ w² J̃ᵀ (L Σ_r Lᵀ) J̃ = Σ w² f J̃ᵀ J̃ (J̃ = L J the solve's whitened
+/// Jacobian, LᵀL = Σ_s⁻¹, w = ρ' of the solve's loss at its residual, 1 without one;
+/// root_scale = √f); and each landmark on a map feature that may be drawn off into
+/// `shifts` (MapShift, window_graph.hpp). A line landmark without a loss adds J̃ᵀJ̃ once,
+/// into `lines`, neither into H nor into M: the caller adds `lines` to H and f · `lines` to M.
+struct LandmarkSpread {
+  NormalEquations& m;
+  NormalEquations& lines;
+  double root_scale = 1.0;
+  std::vector<MapShift>& shifts;
+};
+
+/// Eq. 1 of a frame's landmarks in pose block `block` at x, each whitened by its covariance
+/// Σ_s and with its loss (the solve's H and b); with `spread`, their terms of M too, from
+/// the same evaluation.
 void addLandmarks(NormalEquations& ne, Eigen::Index block, const std::vector<GraphLandmark>& landmarks,
-                  const WindowGraphConfig& config, bool reporting, const Eigen::Vector3d& x,
-                  double reporting_scale = 1.0);
+                  const WindowGraphConfig& config, const Eigen::Vector3d& x,
+                  const LandmarkSpread* spread = nullptr);
 /// Eq. 2 between pose blocks i and i + 1.
 void addOdometry(NormalEquations& ne, Eigen::Index i, const OdometryResidual& f,
                  const Eigen::Vector3d& xi, const Eigen::Vector3d& xj);

@@ -55,6 +55,8 @@ void visitLocalizerFields(core::LocalizerConfig& c, Visitor&& v) {
   v("graph.initial_sigma_yaw_rad", c.graph.initial_sigma_yaw_rad);
   v("graph.point_to_line", c.graph.point_to_line);
   v("graph.report_residual_scale", c.graph.report_residual_scale);
+  v("graph.report_residual_scale_floor", c.graph.report_residual_scale_floor);
+  v("graph.nonholonomic_report_sigma_mps", c.graph.nonholonomic_report_sigma_mps);
   v("graph.max_landmarks_per_frame", c.graph.max_landmarks_per_frame);
   v("graph.robust_loss", c.graph.robust_loss);
   v("graph.huber_delta_sigma", c.graph.huber_delta_sigma);
@@ -83,7 +85,6 @@ void visitLocalizerFields(core::LocalizerConfig& c, Visitor&& v) {
   v("ends.continuation_max_gap_m", c.ends.continuation_max_gap_m);
   v("ends.continuation_lateral_m", c.ends.continuation_lateral_m);
   v("ends.position_sigma_m", c.ends.position_sigma_m);
-  v("ends.repeat_memory_s", c.ends.repeat_memory_s);
   v("ends.gap_tolerance_m", c.ends.gap_tolerance_m);
 
   v("relocalization.enabled", c.relocalization.enabled);

@@ -20,7 +20,10 @@
 # 0.06, graph.report_residual_scale): moved in EllipseShareEverySeed on karlsruhe_slow,
 # rural and town_rural aerial (0.908-0.954, 0.904-0.988, 0.931-0.975) and EllipseShareMedian
 # on karlsruhe_slow and rural aerial (0.924, 0.946); moved out AerialRpeEverySeed/
-# karlsruhe_slow_aerial (seed 3: 0.061 m).
+# karlsruhe_slow_aerial (seed 3: 0.061 m). Then the published covariance as the sandwich
+# H⁻¹ M H⁻¹ with shared map offsets (graph.report_residual_scale_floor 0.25,
+# nonholonomic_report_sigma_mps 0.05, covariance.map_line_sigma_m 0.08): moved in
+# EllipseShareMedian on rural and town_rural HD (0.989, 0.983); nothing moved out.
 # They run in `make test`
 # (multi_seed_regression); every other check is a target (multi_seed_regression_targets,
 # label `targets`, `make test-targets`). A check moves here when the method meets it; its
@@ -31,7 +34,9 @@
 # town_rural_aerial 0.978 and karlsruhe_slow_hd 0.972 (<= 0.99); since 2026-12-22 (later):
 # EllipseShareMedian/rural_aerial 0.988 (<= 0.99), HdLongitudinalMedian/rural_hd (median
 # 1.404 m against the odometry's 1.383 m, the per-seed ratio's median just <= 1),
-# AerialRpeEverySeed/town_rural_aerial 0.056 m.
+# AerialRpeEverySeed/town_rural_aerial 0.056 m; since the sandwich: EllipseShareMedian/
+# rural_hd 0.989 (<= 0.99; held out 0.992), EllipseShareEverySeed/rural_aerial 0.908
+# (>= 0.90) and karlsruhe_slow_aerial 0.901-0.981.
 set(multi_seed_met_list
   "*AerialAteMedian/urban_aerial"
   "*AerialRpeEverySeed/rural_aerial"
@@ -49,7 +54,9 @@ set(multi_seed_met_list
   "*EllipseShareMedian/karlsruhe_slow_aerial"
   "*EllipseShareMedian/karlsruhe_slow_hd"
   "*EllipseShareMedian/rural_aerial"
+  "*EllipseShareMedian/rural_hd"
   "*EllipseShareMedian/town_rural_aerial"
+  "*EllipseShareMedian/town_rural_hd"
   "*EllipseShareMedian/urban_aerial"
   "*EllipseShareMedian/urban_hd"
   "*HdLateralEverySeed/rural_hd"

@@ -1,6 +1,6 @@
 # Unit tests of lanegeo_core: one file per component, deterministic seeds.
 set(core_tests random se2 polyline pseudo_entropy lane_map marking_ends dc_sac dc_sac_stop covariance residuals line_set_residual window_graph window_graph_dense
-    localizer_config localizer localizer_tracking tracking_state reacquisition repeated_observations
+    localizer_config localizer localizer_tracking tracking_state reacquisition
     warm_start reinitialise localizer_allocations)
 foreach(t ${core_tests})
   lanegeo_add_gtest(NAME core_${t}_test SOURCES ${t}_test.cpp LIBS lanegeo_core LABELS unit)

@@ -162,7 +162,7 @@ TEST(LineSetResidual, WindowGraphSolvesTheSameWithAndWithoutIt) {
       end.landmark = truth.transform(end.detection);
       if (k % 4 == 3 && ahead > 12.0) end.landmark.x() += 2.5;  // now and then a wrong one
       end.point_to_point = true;
-      end.reported_extra_variance_m2 = 0.01;
+      end.map_offset_sigma_m = 0.1;
       lms.push_back(end);
     }
     a.addFrame(0.1 * k, odometry, odometry, lms);

@@ -276,47 +276,62 @@ TEST(WindowGraph, CauchyLossOnEndsKeepsOneWrongEndFromMovingThePose) {
 namespace lanegeo::core {
 namespace {
 
-TEST(WindowGraph, ReportedExtraVarianceWidensTheCovarianceNotTheSolution) {
-  // One frame at the origin; point-to-line landmarks on y = 0 (no x information) and one end
-  // at detection (10, 0), map (12, 0): x from the end against the prior (σ 3 m) and the
-  // absolute prior (σ 75 m). Solve weight of the end 1/0.05² = 400. The end reported with
-  // 3·0.05² more variance: information along x 1/(4·0.05²) + 1/9 + 1/5625 = 100.1113, so
-  // σ_x² = 1/100.1113 (against 1/400.1113 without), and x itself unchanged (1.99944).
-  const auto solve = [](double extra) {
+TEST(WindowGraph, ASharedMapOffsetWidensTheCovarianceNotTheSolution) {
+  // One frame at the origin; point-to-line landmarks on y = 0 (no x information) and marking
+  // ends at detection (10, 0): x from the ends against the prior (σ 3 m) and the absolute
+  // prior (σ 75 m), each end's solve weight 1 / 0.05² = 400, P = 1/9 + 1/5625. Every end
+  // drawn off by σ_m = 0.1 m in x moves x̂ by (its weight / H) times that offset, so
+  //   one end:                     σ_x² = 1/H + σ_m² (400 / H)²,           H = 400 + P;
+  //   two ends on one map end:     σ_x² = 1/H + σ_m² (800 / H)²,           H = 800 + P;
+  //   two ends on two map ends:    σ_x² = 1/H + 2 σ_m² (400 / H)²,         H = 800 + P;
+  // x̂ = Σ 400 · 2 / H in every case (the solve does not see σ_m).
+  const double p = 1.0 / 9.0 + 1.0 / 5625.0, sm = 0.1;
+  const auto solve = [&](std::vector<double> map_x, double sigma_m) {
     WindowGraphConfig cfg;
     cfg.window_frames = 5;
     cfg.max_iterations = 20;
-    cfg.end_cauchy_scale_sigma = 0.0;  // plain quadratic: the closed form above holds
+    cfg.end_cauchy_scale_sigma = 0.0;   // plain quadratic: the closed form above holds
+    cfg.report_residual_scale = false;  // f = 1
     WindowGraph g(cfg);
     std::vector<GraphLandmark> lms = landmarksOnTheXAxis();
-    GraphLandmark end;
-    end.detection = Eigen::Vector2d(10.0, 0.0);
-    end.landmark = Eigen::Vector2d(12.0, 0.0);
-    end.covariance = Eigen::Matrix2d::Identity() * 0.05 * 0.05;
-    end.point_to_point = true;
-    end.reported_extra_variance_m2 = extra;
-    lms.push_back(end);
+    for (const double mx : map_x) {
+      GraphLandmark end;
+      end.detection = Eigen::Vector2d(10.0, 0.0);
+      end.landmark = Eigen::Vector2d(mx, 0.0);
+      end.covariance = Eigen::Matrix2d::Identity() * 0.05 * 0.05;
+      end.point_to_point = true;
+      end.map_offset_sigma_m = sigma_m;
+      lms.push_back(end);
+    }
     const Pose2 origin{0.0, 0.0, 0.0};
     g.addFrame(0.0, origin, origin, lms);
     EXPECT_TRUE(g.solve().usable);
     return std::make_pair(g.newestPose(), g.newestCovariance());
   };
-  const auto [x_plain, cov_plain] = solve(0.0);
-  const auto [x_wide, cov_wide] = solve(3.0 * 0.05 * 0.05);
-  const double x_expected = 800.0 / (400.0 + 1.0 / 9.0 + 1.0 / 5625.0);
-  EXPECT_NEAR(x_plain.x, x_expected, 1e-4);
-  EXPECT_NEAR(x_wide.x, x_expected, 1e-4);  // the solve does not see the extra variance
-  EXPECT_NEAR(cov_plain(0, 0), 1.0 / (400.0 + 1.0 / 9.0 + 1.0 / 5625.0), 1e-6);
-  EXPECT_NEAR(cov_wide(0, 0), 1.0 / (100.0 + 1.0 / 9.0 + 1.0 / 5625.0), 1e-5);
+  const double h1 = 400.0 + p, h2 = 800.0 + p;
+  const auto [x_plain, cov_plain] = solve({12.0}, 0.0);
+  const auto [x_one, cov_one] = solve({12.0}, sm);
+  EXPECT_NEAR(x_plain.x, 800.0 / h1, 1e-4);
+  EXPECT_NEAR(x_one.x, 800.0 / h1, 1e-4);
+  EXPECT_NEAR(cov_plain(0, 0), 1.0 / h1, 1e-7);
+  EXPECT_NEAR(cov_one(0, 0), 1.0 / h1 + sm * sm * (400.0 / h1) * (400.0 / h1), 1e-6);
+  const auto [x_same, cov_same] = solve({12.0, 12.0}, sm);
+  EXPECT_NEAR(x_same.x, 1600.0 / h2, 1e-4);
+  EXPECT_NEAR(cov_same(0, 0), 1.0 / h2 + sm * sm * (800.0 / h2) * (800.0 / h2), 1e-6);
+  const auto [x_two, cov_two] = solve({11.9, 12.1}, sm);  // two map ends, 0.2 m apart
+  EXPECT_NEAR(x_two.x, 1600.0 / h2, 1e-4);
+  EXPECT_NEAR(cov_two(0, 0), 1.0 / h2 + 2.0 * sm * sm * (400.0 / h2) * (400.0 / h2), 1e-6);
 }
 
 TEST(WindowGraph, PublishedCovarianceFollowsTheLineResidualsScale) {
   // One frame at the origin; 20 point-to-line landmarks on y = 0 (normal (0, 1), σ 0.05 m),
   // detections in pairs at x = 3k, y = ±d: the solution is the origin and every whitened
-  // residual is ±d / 0.05. The published covariance takes the landmarks' covariances times
-  // f = max(1, median(r²) / 0.455): for d = 0.1, r² = 4 and f = 4 / 0.455; for d = 0, f = 1.
-  // By hand, H = Σ JᵀJ / (f σ²) with J = (0, 1, x_d) for each landmark, plus the gauge prior
-  // (σ 3 m, 0.02 rad) and the absolute prior (75 m, 0.2 rad).
+  // residual is ±d / 0.05. The landmarks' noise in the published covariance is their
+  // covariance times f = max(0.25, median(r²) / 0.455): for d = 0.1, r² = 4 and
+  // f = 4 / 0.455; for d = 0.02, r² = 0.16 and f = 0.16 / 0.455 = 0.352; for d = 0, the floor.
+  // By hand: the sandwich H⁻¹ (P + f L) H⁻¹ with L = Σ JᵀJ / σ², J = (0, 1, x_d) for each
+  // landmark, P the gauge prior (σ 3 m, 0.02 rad) and the absolute prior (75 m, 0.2 rad),
+  // H = P + L.
   const auto solve = [](double d, bool scaled) {
     WindowGraphConfig cfg;
     cfg.window_frames = 5;
@@ -340,21 +355,28 @@ TEST(WindowGraph, PublishedCovarianceFollowsTheLineResidualsScale) {
     return g.newestCovariance();
   };
   const auto byHand = [](double f) {
-    Eigen::Matrix3d h = Eigen::Vector3d(1.0 / 9.0 + 1.0 / 5625.0, 1.0 / 9.0 + 1.0 / 5625.0,
-                                        1.0 / 0.0004 + 1.0 / 0.04).asDiagonal();
+    const Eigen::Matrix3d p = Eigen::Vector3d(1.0 / 9.0 + 1.0 / 5625.0, 1.0 / 9.0 + 1.0 / 5625.0,
+                                              1.0 / 0.0004 + 1.0 / 0.04).asDiagonal();
+    Eigen::Matrix3d l = Eigen::Matrix3d::Zero();
     for (int k = 1; k <= 10; ++k) {
       const Eigen::Vector3d j(0.0, 1.0, 3.0 * k);
-      h += 2.0 * j * j.transpose() / (f * 0.05 * 0.05);  // two landmarks at each x
+      l += 2.0 * j * j.transpose() / (0.05 * 0.05);  // two landmarks at each x
     }
-    return Eigen::Matrix3d(h.inverse());
+    const Eigen::Matrix3d h_inv = (p + l).inverse();
+    return Eigen::Matrix3d(h_inv * (p + f * l) * h_inv);
   };
-  const Eigen::Matrix3d wide = solve(0.1, true), plain = solve(0.1, false), exact = solve(0.0, true);
-  const Eigen::Matrix3d wide_hand = byHand(4.0 / 0.455), plain_hand = byHand(1.0);
-  EXPECT_NEAR(wide(1, 1), wide_hand(1, 1), 1e-3 * wide_hand(1, 1));
-  EXPECT_NEAR(wide(2, 2), wide_hand(2, 2), 1e-3 * wide_hand(2, 2));
-  EXPECT_NEAR(plain(1, 1), plain_hand(1, 1), 1e-3 * plain_hand(1, 1));
-  EXPECT_NEAR(exact(1, 1), plain_hand(1, 1), 1e-3 * plain_hand(1, 1));  // residuals 0: f = 1
+  const Eigen::Matrix3d wide = solve(0.1, true), plain = solve(0.1, false), narrow = solve(0.02, true),
+                        exact = solve(0.0, true);
+  const auto expectNear = [](const Eigen::Matrix3d& got, const Eigen::Matrix3d& want, const char* what) {
+    EXPECT_NEAR(got(1, 1), want(1, 1), 1e-3 * want(1, 1)) << what;
+    EXPECT_NEAR(got(2, 2), want(2, 2), 1e-3 * want(2, 2)) << what;
+  };
+  expectNear(wide, byHand(4.0 / 0.455), "d = 0.1");
+  expectNear(plain, byHand(1.0), "unscaled");
+  expectNear(narrow, byHand(0.16 / 0.455), "d = 0.02");
+  expectNear(exact, byHand(0.25), "residuals 0: the floor");
   EXPECT_GT(wide(1, 1), 8.0 * plain(1, 1));
+  EXPECT_LT(exact(1, 1), 0.3 * plain(1, 1));
 }
 
 }  // namespace

@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <memory>
+
 #include <Eigen/Eigenvalues>
 
 #include <vector>
@@ -42,7 +44,6 @@ std::vector<GraphLandmark> frameLandmarks(Xoshiro256ss& rng, const Eigen::Vector
     lm.normal = Eigen::Vector2d(uniformReal(rng, -0.2, 0.2), 1.0).normalized();
     lm.covariance << uniformReal(rng, 0.01, 0.03), 0.004, 0.004, uniformReal(rng, 0.005, 0.02);
     lm.point_to_point = i >= 6;  // two marking ends
-    lm.reported_extra_variance_m2 = lm.point_to_point ? 0.02 : 0.0;
     lm.gnc_weight = 0.25 * (i % 4);
     lms.push_back(lm);
   }
@@ -70,7 +71,7 @@ TEST_P(NormalEquationsTest, EqualCeresEvaluationOfTheSameFactors) {
   const MotionPriorResidual motion(0.1, 0.1, 2.0, 0.5);
   const NonholonomicResidual sideways01(0.1, 0.2), sideways12(0.1, 0.2);  // closed form against Ceres' autodiff
 
-  for (const bool reporting : {false, true}) {
+  {
     ceres::Problem::Options po;
     po.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
     ceres::Problem problem(po);
@@ -79,8 +80,7 @@ TEST_P(NormalEquationsTest, EqualCeresEvaluationOfTheSameFactors) {
     problem.AddResidualBlock(PosePriorResidual::create(prior_mean, prior_info), nullptr, x[0].data());
     for (std::size_t k = 0; k < 3; ++k)
       for (const GraphLandmark& lm : lms[k]) {
-        const Eigen::Matrix2d cov = lm.covariance + (reporting ? lm.reported_extra_variance_m2 : 0.0) *
-                                                        Eigen::Matrix2d::Identity();
+        const Eigen::Matrix2d cov = lm.covariance;
         ceres::CostFunction* cost =
             lm.point_to_point ? static_cast<ceres::CostFunction*>(new PointToPointResidual(lm.detection, lm.landmark, cov))
                               : new PointToLineResidual(lm.detection, lm.landmark, lm.normal,
@@ -100,14 +100,14 @@ TEST_P(NormalEquationsTest, EqualCeresEvaluationOfTheSameFactors) {
     Eigen::VectorXd b;
     NormalEquations ne(3, h, &b);
     ne.addPosePrior(0, prior_mean, prior_info, x[0]);
-    for (Eigen::Index k = 0; k < 3; ++k) addLandmarks(ne, k, lms[static_cast<std::size_t>(k)], c, reporting, x[static_cast<std::size_t>(k)]);
+    for (Eigen::Index k = 0; k < 3; ++k) addLandmarks(ne, k, lms[static_cast<std::size_t>(k)], c, x[static_cast<std::size_t>(k)]);
     addOdometry(ne, 0, odo01, x[0], x[1]);
     addOdometry(ne, 1, odo12, x[1], x[2]);
     addMotionPrior(ne, 0, motion, x[0], x[1], x[2]);
     addNonholonomic(ne, 0, sideways01, x[0], x[1]);
     addNonholonomic(ne, 1, sideways12, x[1], x[2]);
-    EXPECT_LT((h - h_ceres).norm(), 1e-9 * h_ceres.norm()) << "reporting " << reporting;
-    EXPECT_LT((b - b_ceres).norm(), 1e-9 * (1.0 + b_ceres.norm())) << "reporting " << reporting;
+    EXPECT_LT((h - h_ceres).norm(), 1e-9 * h_ceres.norm());
+    EXPECT_LT((b - b_ceres).norm(), 1e-9 * (1.0 + b_ceres.norm()));
   }
 }
 
@@ -115,26 +115,104 @@ INSTANTIATE_TEST_SUITE_P(EveryLoss, NormalEquationsTest,
                          ::testing::Values(RobustLoss::None, RobustLoss::Huber, RobustLoss::Dcs, RobustLoss::GncTls,
                                            RobustLoss::ConvexRelaxation));
 
-TEST(NormalEquations, ReportingCovarianceOnlyWidensTheEnds) {
-  // A sanity check of the reporting switch on its own: with extra variance on the ends, H
-  // is smaller (in the positive semi-definite order) than without.
-  Xoshiro256ss rng(3);
+TEST(NormalEquations, TheSpreadIsTheSolvesWeightsTimesTheReportedNoise) {
+  // M = Σ w² J̃ᵀ (L Σ_r Lᵀ) J̃ with Σ_r = f Σ_s: f J̃ᵀJ̃ per landmark without a loss, and
+  // with the ends' Cauchy loss w = ρ'(‖r̃‖²) = 1 / (1 + ‖r̃‖² / a²), J̃ and r̃ from Ceres'
+  // own evaluation of the residual blocks (not from addLandmarks' arithmetic).
+  Xoshiro256ss rng(5);
   const Eigen::Vector3d x(10.0, 5.0, 0.1);
   const std::vector<GraphLandmark> lms = frameLandmarks(rng, x);
+  const double f = 0.3, a = 1.5;
+  for (const bool with_loss : {false, true}) {
+    WindowGraphConfig c;
+    c.end_cauchy_scale_sigma = with_loss ? a : 0.0;  // robust_loss None: the lines have none
+    Eigen::MatrixXd h, m, lines, h_alone;
+    std::vector<MapShift> shifts;
+    {
+      NormalEquations ne_h(1, h, nullptr), ne_m(1, m, nullptr), ne_lines(1, lines, nullptr);
+      const LandmarkSpread spread{ne_m, ne_lines, std::sqrt(f), shifts};
+      addLandmarks(ne_h, 0, lms, c, x, &spread);
+      NormalEquations ne(1, h_alone, nullptr);
+      addLandmarks(ne, 0, lms, c, x);
+    }
+    h += lines;  // as WindowGraph::updateCovariance adds them
+    m += f * lines;
+    EXPECT_LT((h - h_alone).norm(), 1e-12 * h_alone.norm());  // its H is the solve's
+    EXPECT_TRUE(shifts.empty());  // no landmark has a map offset
+    Eigen::Matrix3d expected = Eigen::Matrix3d::Zero();
+    for (const GraphLandmark& lm : lms) {
+      const Eigen::Vector2d n = lm.normal.normalized();
+      std::unique_ptr<ceres::CostFunction> cost(
+          lm.point_to_point ? static_cast<ceres::CostFunction*>(new PointToPointResidual(lm.detection, lm.landmark, lm.covariance))
+                            : new PointToLineResidual(lm.detection, lm.landmark, lm.normal, std::sqrt(n.dot(lm.covariance * n))));
+      const int rows = cost->num_residuals();
+      std::vector<double> r(static_cast<std::size_t>(rows)), jbuf(static_cast<std::size_t>(3 * rows));
+      const double* params[] = {x.data()};
+      double* jacobians[] = {jbuf.data()};
+      ASSERT_TRUE(cost->Evaluate(params, r.data(), jacobians));
+      const Eigen::Matrix<double, Eigen::Dynamic, 3> jt =
+          Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>>(jbuf.data(), rows, 3);
+      double s2 = 0.0;
+      for (const double v : r) s2 += v * v;
+      const double w = (with_loss && lm.point_to_point) ? 1.0 / (1.0 + s2 / (a * a)) : 1.0;
+      expected += w * w * f * jt.transpose() * jt;
+    }
+    EXPECT_LT((m - expected).norm(), 1e-9 * expected.norm()) << "loss " << with_loss;
+  }
+}
+
+TEST(MapShift, IsTheSolvesGradientResponseToMovingTheMapFeature) {
+  // Moving the map feature by δ changes the solve's gradient J̃ᵀ w r̃ by response · δ:
+  // checked by moving the landmark and differencing the gradient (b of addLandmarks), no loss.
+  // Landmarks on one map marking share a key; ends at different map positions do not.
+  Xoshiro256ss rng(9);
+  const Eigen::Vector3d x(3.0, -2.0, 0.4);
   WindowGraphConfig c;
-  c.end_cauchy_scale_sigma = 0.0;  // no loss: the weights do not depend on the residuals
-  Eigen::MatrixXd h_solve, h_report;
-  {
-    NormalEquations ne(1, h_solve, nullptr);
-    addLandmarks(ne, 0, lms, c, false, x);
+  c.end_cauchy_scale_sigma = 0.0;
+  std::vector<GraphLandmark> lms = frameLandmarks(rng, x);
+  for (std::size_t i = 0; i < lms.size(); ++i) {
+    lms[i].map_offset_sigma_m = 0.1;
+    lms[i].map_marking = static_cast<std::uint32_t>(i % 2);  // lines 0, 2, 4 on marking 0
   }
+  std::vector<MapShift> shifts;
   {
-    NormalEquations ne(1, h_report, nullptr);
-    addLandmarks(ne, 0, lms, c, true, x);
+    Eigen::MatrixXd h, m, lines;
+    NormalEquations ne_h(1, h, nullptr), ne_m(1, m, nullptr), ne_lines(1, lines, nullptr);
+    const LandmarkSpread spread{ne_m, ne_lines, 1.0, shifts};
+    addLandmarks(ne_h, 0, lms, c, x, &spread);
   }
-  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(h_solve - h_report);
-  EXPECT_GT(es.eigenvalues().minCoeff(), -1e-9);
-  EXPECT_GT(es.eigenvalues().maxCoeff(), 1.0);  // and they do differ
+  ASSERT_EQ(shifts.size(), lms.size());
+  EXPECT_EQ(shifts[0].key, shifts[2].key);
+  EXPECT_NE(shifts[0].key, shifts[1].key);
+  EXPECT_NE(shifts[6].key, shifts[7].key);  // the two ends
+  EXPECT_NE(shifts[6].key, shifts[0].key);
+  for (std::size_t i = 0; i < lms.size(); ++i) {
+    const GraphLandmark& lm = lms[i];
+    EXPECT_EQ(shifts[i].sigma_m, 0.1);
+    const double step = 1e-6;
+    for (int axis = 0; axis < 2; ++axis) {
+      if (!lm.point_to_point && axis == 1) {  // a line: only the offset along its normal
+        EXPECT_TRUE(shifts[i].response.col(1).isZero());
+        continue;
+      }
+      const Eigen::Vector2d delta = lm.point_to_point ? Eigen::Vector2d(Eigen::Vector2d::Unit(axis)) : lm.normal.normalized();
+      GraphLandmark moved = lm;
+      moved.landmark += step * delta;
+      Eigen::MatrixXd h0, h1;
+      Eigen::VectorXd b0, b1;
+      {
+        NormalEquations ne(1, h0, &b0);
+        addLandmarks(ne, 0, {lm}, c, x);
+      }
+      {
+        NormalEquations ne(1, h1, &b1);
+        addLandmarks(ne, 0, {moved}, c, x);
+      }
+      const Eigen::Vector3d numeric = (b1 - b0) / step;
+      EXPECT_LT((numeric - shifts[i].response.col(axis)).norm(), 1e-4 * (1.0 + numeric.norm()))
+          << (lm.point_to_point ? "end" : "line") << " axis " << axis;
+    }
+  }
 }
 
 }  // namespace

@@ -39,17 +39,15 @@ struct CovarianceConfig {
   double initial_sigma_yaw_rad = 0.02; // while the window fills (rad)
   double detection_sigma_m = 0.05;     // detector point noise added to Σ_ik (m)
   double fixed_sigma_m = 0.10;         // landmark sigma when adjustment is disabled (m)
-  // Map error of a line landmark on a short map marking (a dash, a short piece of line: at
-  // most LaneMapConfig::max_dash_length_m long, placed by its two clicked ends), in the
-  // published covariance only, as the ends' share (repeated_observations.hpp): such a
-  // marking drawn off by this much (m, across it) is off by the same for every point and
-  // every frame matched to it, so the k landmarks of the j-th frame in a row on it get
-  // k·j·σ² each, their frame about one sighting's worth of that error. A long line is drawn
-  // along its length (many vertices), its error not one offset: none. 0.06 m: about the
-  // middle of a dash whose ends are digitised with 0.1 m (0.1 / √2 = 0.07); measured on the
-  // multi-seed regression, 0.05-0.07 (README.md, "the published covariance and the map").
-  // 0: none.
-  double map_line_sigma_m = 0.06;
+  // Map error of a short map marking (a dash, a short piece of line: at most
+  // LaneMapConfig::max_dash_length_m long, placed by its two clicked ends), in the published
+  // covariance only: such a marking drawn off by this much (m, across it) is off by the same
+  // for every point and frame matched to it, one offset per marking in the window
+  // (GraphLandmark::map_offset_sigma_m). A long line is drawn along its length (many
+  // vertices), its error not one offset: none. 0.08 m: about the middle of a dash whose
+  // ends are digitised with 0.1 m (0.1 / √2 = 0.07), measured on the multi-seed regression,
+  // 0.07-0.10 (README.md, "the sandwich"). 0: none.
+  double map_line_sigma_m = 0.08;
 };
 
 /// The last W corrections ΔT and their covariance Ψ (Eq. 9).

@@ -42,7 +42,6 @@
 #include <memory>
 #include <vector>
 
-#include "lanegeo/core/repeated_observations.hpp"
 #include "lanegeo/core/covariance.hpp"
 #include "lanegeo/core/dc_sac.hpp"
 #include "lanegeo/core/detection_history.hpp"
@@ -144,7 +143,6 @@ class Localizer {
     DcSacResult dcsac;
     std::vector<DalmrPoint> jump_check;
     std::vector<Association> jump_associations;
-    std::vector<std::pair<std::uint32_t, std::size_t>> line_counts;  // (map marking, landmarks)
   };
   Step& beginStep();
   void processFrame(const Frame& frame, Estimate& e);
@@ -165,7 +163,7 @@ class Localizer {
   /// Whether the recent frames' detections (the history, stacked at x̄) fit the map better
   /// under `jumped` than under x̄ (RelocalizationConfig::min_history_points).
   bool historyConfirms(const Pose2& jumped, const Step& s);
-  /// The map error share of the frame's line landmarks (CovarianceConfig::map_line_sigma_m).
+  /// The map offset σ of the frame's line landmarks on short markings (CovarianceConfig::map_line_sigma_m).
   void addLineMapError(Step& s);
   void moveTrack(const Pose2& world_correction);
   void solveWindow(const Frame& frame, Step& s, Estimate& e);
@@ -181,8 +179,6 @@ class Localizer {
   CorrectionWindow corrections_;
   WindowGraph graph_;
   DetectionHistory history_;
-  RepeatedObservations end_runs_;  // runs of frames that matched each map end
-  RepeatedObservations line_runs_;  // runs of frames that matched each map marking
   TrackingStateMachine machine_;
   bool has_last_ = false;
   double last_stamp_ = 0.0;

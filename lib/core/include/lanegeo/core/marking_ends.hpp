@@ -51,13 +51,11 @@ struct MarkingEndConfig {
   double gap_tolerance_m = 0.5;          // |map gap - detected gap| of a usable pair (m)
   // How far a matched end may lie from where the map draws it, each axis (m): the map's
   // digitising of ends (about 0.1 m on aerial imagery). That error is the same every time
-  // the end is seen: for the j-th frame in a row that matches one map end the published
-  // covariance adds j·σ² I to the end's (repeated_observations.hpp,
-  // GraphLandmark::reported_extra_variance_m2). The solve leaves it out: weighing it in
-  // cost accuracy (urban aerial seed 1: ATE 0.089 -> 0.109 m; an exact map: along-track
-  // 0.1 -> 0.9 m), leaving it out of the covariance left the along-track σ 1.5-2x too small.
+  // the end is seen, so the published covariance holds it as one offset of the end shared
+  // by every landmark matched to it in the window (GraphLandmark::map_offset_sigma_m). The
+  // solve leaves it out: weighing it in cost accuracy (urban aerial seed 1: ATE 0.089 ->
+  // 0.109 m; an exact map: along-track 0.1 -> 0.9 m).
   double position_sigma_m = 0.10;
-  double repeat_memory_s = 3.0;  // an end unseen this long starts a new run (s)
 };
 
 /// MarkingEnd::facing when no end faces it.

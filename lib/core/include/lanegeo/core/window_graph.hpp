@@ -41,6 +41,16 @@ namespace lanegeo::core {
 
 namespace detail {
 class NormalEquations;
+/// A landmark's map feature (GraphLandmark::map_offset_sigma_m) as the published covariance
+/// needs it: `response` is the solve's gradient response to a shift δ of the feature,
+/// w · J̃ᵀ ∂r̃/∂δ (3 × 2; a line's offset along its normal, the second column zero; an
+/// end's shift in x and y), in pose block `block`. Features with equal keys are one.
+struct MapShift {
+  std::uint64_t key = 0;  // a line: its map marking; an end: its map position
+  Eigen::Index block = 0;
+  double sigma_m = 0.0;
+  Eigen::Matrix<double, 3, 2> response = Eigen::Matrix<double, 3, 2>::Zero();
+};
 }
 
 enum class RobustLoss { None, Huber, Dcs, GncTls, ConvexRelaxation };
@@ -82,6 +92,13 @@ struct WindowGraphConfig {
   // step between frames, across the mid-heading; ≤ 0 disables it. The simulator's cars
   // do not slip; a real car at its rear axle slips by a few cm/s in ordinary turns.
   double nonholonomic_sigma_mps = 0.2;
+  // The sideways speed the car does have (m/s), in the published covariance only (its
+  // spread, see report_residual_scale): the solve's σ above is looser, so that one misread
+  // frame does not stiffen the chain, and counted as the car's true slip it made the
+  // covariance across the road 1.3x too wide on the HD-style drives (lateral NEES 0.2-0.4).
+  // A car at its rear axle slips by a few cm/s in ordinary driving. At most
+  // nonholonomic_sigma_mps; 0: none.
+  double nonholonomic_report_sigma_mps = 0.05;
   bool point_to_line = true;                   // Eq. 1 projected on the marking normal
   std::size_t max_landmarks_per_frame = 40;    // associations kept per frame (subsampled)
   RobustLoss robust_loss = RobustLoss::None;
@@ -101,15 +118,21 @@ struct WindowGraphConfig {
   // applies to them, and its marking ends as one 4-row block (EndSetResidual, every
   // preset); false: one block per landmark (the previous form, kept for the benchmark).
   bool compress_line_landmarks = true;
-  // The published covariance takes the line landmarks' residual scale into account: their
-  // covariances are multiplied by max(1, median(r²) / 0.455), r the whitened point-to-line
-  // residuals of the newest frame at the solution (at least 10 of them; 0.455 is the median
-  // of χ²₁, so the factor is 1 when they are as large as their σ says; the median, so that
-  // wrong associations do not count). A map drawn worse than the landmarks' σ assume
-  // (Karlsruhe aerial: 0.12 m RMS at the true pose against 0.07 m on the generated maps) is
-  // then not believed more than it deserves. The whole window's residuals cost 5 % of the
-  // time per frame and measured the same.
+  // The published covariance is the sandwich H⁻¹ M H⁻¹ of the newest pose: H the solve's
+  // information at the solution, M the spread its weights give the noise the landmarks have
+  // (window_normal_equations.hpp, LandmarkSpread), plus σ_m² u uᵀ per map feature drawn
+  // off by σ_m for every landmark matched to it (GraphLandmark::map_offset_sigma_m, u the
+  // newest pose's response to that offset). The landmarks' noise is their covariance Σ_s
+  // times f = max(report_residual_scale_floor, median(r²) / 0.455), r the whitened
+  // point-to-line residuals of the newest frame at the solution (at least 10 of them; 0.455
+  // is the median of χ²₁, so f is 1 when they are as large as Σ_s says; the median, so that
+  // wrong associations do not count); false: f = 1. Σ_s of Eq. 12 holds the spread of the
+  // recent corrections, which is mostly the prior's frame-to-frame jitter: on an exact map
+  // the residuals are 0.4-0.6 of it. A map drawn worse (Karlsruhe aerial: 0.12 m RMS at the
+  // true pose against 0.07 m on the generated maps) raises f. When the noise is what the
+  // solve assumes (f = 1, no map offsets, the non-holonomic σ's equal), the sandwich is H⁻¹.
   bool report_residual_scale = true;
+  double report_residual_scale_floor = 0.25;  // lowest f (README.md, "the sandwich")
   WindowSolver solver = WindowSolver::DenseLm;
   int max_iterations = 6;                      // solver iterations (steps tried) per solve
   // Time limit per solve (s); 0 (default): none. max_iterations is the working bound;
@@ -128,10 +151,12 @@ struct GraphLandmark {
   std::uint32_t map_marking = 0;  // the map marking (LaneMap polyline) it was matched to
   bool point_to_point = false;  // a marking end: Eq. 1 as written even when point_to_line,
                                 // with the end's Cauchy loss
-  // Added as σ² I to the covariance in the published covariance only, not in the solve:
-  // what the landmark's error shares with other frames' (a map end seen again), which the
-  // solve's weights leave out because weighing it in measured worse (localizer_steps.cpp).
-  double reported_extra_variance_m2 = 0.0;
+  // How far the map feature it was matched to may be drawn off (m; 0: exactly), in the
+  // published covariance only: the same offset for every landmark on that feature, in every
+  // frame of the window (a short marking: along its normal, grouped by map_marking; a
+  // marking end: in x and y, grouped by the end's map position). The solve leaves it out:
+  // weighing it in measured worse (marking_ends.hpp, position_sigma_m).
+  double map_offset_sigma_m = 0.0;
 };
 
 struct GraphSolveSummary {
@@ -234,11 +259,18 @@ class WindowGraph {
   double solveOnce(int* iterations, bool* usable);
   double solveCeres(int* iterations, bool* usable);
   double solveDense(int* iterations, bool* usable);
+  /// The published covariance's spread (updateCovariance): M, the landmarks' residual scale
+  /// and their map features.
+  struct Spread {
+    detail::NormalEquations& m;
+    detail::NormalEquations& lines;  // the line landmarks without a loss (LandmarkSpread)
+    double reporting_scale = 1.0;
+    std::vector<detail::MapShift>& shifts;
+  };
   /// Every factor of the window at the current estimates into `ne`: the gauge prior, each
   /// frame's absolute prior and landmarks, the odometry, non-holonomic and motion priors
-  /// between frames (`reporting`: the landmarks' reporting covariances, their covariances
-  /// times `reporting_scale`, for the published covariance).
-  void accumulateWindow(detail::NormalEquations& ne, bool reporting, double reporting_scale = 1.0) const;
+  /// between frames; with `spread`, also their terms of M (window_normal_equations.hpp).
+  void accumulateWindow(detail::NormalEquations& ne, const Spread* spread = nullptr) const;
   void solveGnc(GraphSolveSummary& summary);
   void solveSelected(GraphSolveSummary& summary);
   void addWindowFactors(ceres::Problem& problem);
@@ -252,17 +284,20 @@ class WindowGraph {
   Eigen::Matrix3d prior_info_ = Eigen::Matrix3d::Identity();
   Eigen::Matrix3d newest_covariance_ = Eigen::Matrix3d::Identity();
   std::vector<double> scratch_r2_;  // squared whitened line residuals (residualScale)
+  std::vector<detail::MapShift> scratch_shifts_;  // map features of the window's landmarks
+  /// σ_m² u uᵀ per map feature into the newest pose's covariance c (report_residual_scale).
+  void addSharedMapOffsets(Eigen::Matrix3d& c);
   std::shared_ptr<WindowInlierSelector> selector_;
   // Per-solve buffers, kept to spare their allocations: the losses the solve's problem
   // borrows (reserved before the problem is built: the problem points into it), and H, b
   // of the covariance and the marginalisation.
   detail::LossScratch losses_;
   std::shared_ptr<ceres::CostFunction> gauge_;  // the prior on the oldest pose, per solve
-  Eigen::MatrixXd scratch_h_;
+  Eigen::MatrixXd scratch_h_, scratch_m_, scratch_lines_;
   Eigen::VectorXd scratch_b_;
   // The dense solver's buffers (solveDense) and the covariance's right-hand side / solution.
   struct DenseScratch {
-    Eigen::MatrixXd h, h_trial, damped, rhs, cols;
+    Eigen::MatrixXd h, h_trial, damped, rhs, cols, spread;
     Eigen::VectorXd b, b_trial, delta, hd, x_saved;
     Eigen::LLT<Eigen::MatrixXd> llt;
     Eigen::LDLT<Eigen::MatrixXd> ldlt;

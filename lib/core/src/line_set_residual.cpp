@@ -18,13 +18,14 @@ void LineSet::add(const Eigen::Vector2d& d, const Eigen::Vector2d& l, const Eige
   ++count_;
 }
 
-ceres::CostFunction* LineSet::create() const {
+Eigen::Matrix<double, 5, 5> LineSet::factor() const {
   // M = V Λ Vᵀ = SᵀS with S = Λ^½ Vᵀ; round-off may leave tiny negative eigenvalues: 0.
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 5, 5>> es(m_);
   const Eigen::Matrix<double, 5, 1> root = es.eigenvalues().cwiseMax(0.0).cwiseSqrt();
-  const Eigen::Matrix<double, 5, 5> s = root.asDiagonal() * es.eigenvectors().transpose();
-  return new LineSetResidual(s, origin_);
+  return root.asDiagonal() * es.eigenvectors().transpose();
 }
+
+ceres::CostFunction* LineSet::create() const { return new LineSetResidual(factor(), origin_); }
 
 bool LineSetResidual::Evaluate(double const* const* parameters, double* residuals, double** jacobians) const {
   const double* x = parameters[0];

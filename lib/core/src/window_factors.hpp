@@ -37,6 +37,12 @@ inline std::optional<MotionPriorResidual> motionFactor(double t0, double t1, dou
 }
 
 /// The non-holonomic prior between frames stamped t0 < t1, when it applies.
+/// A landmark that goes into its frame's LineSet (line_set_residual.hpp): point-to-line,
+/// without a loss (compress_line_landmarks).
+inline bool inLineSet(const GraphLandmark& lm, const WindowGraphConfig& c) {
+  return c.compress_line_landmarks && c.point_to_line && c.robust_loss == RobustLoss::None && !lm.point_to_point;
+}
+
 /// The non-holonomic prior between frames at t0 and t1; `spread`: as the published
 /// covariance's spread M counts it (window_graph.hpp, report_residual_scale), its whitened
 /// Jacobian times σ_r / σ (σ_r = nonholonomic_report_sigma_mps, the slip the car has, σ what

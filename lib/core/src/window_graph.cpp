@@ -7,6 +7,7 @@
 #include <memory>
 #include <optional>
 
+#include "lanegeo/core/line_set_residual.hpp"
 #include "lanegeo/core/residuals.hpp"
 #include "step_clock.hpp"
 #include "window_factors.hpp"
@@ -54,6 +55,17 @@ void WindowGraph::addFrame(double stamp, const Pose2& odometry, const Pose2& ini
   f.x = toVector(initial_estimate);
   f.landmarks.assign(landmarks.begin(), landmarks.end());
   f.blocks = Blocks{};
+  LineSet lines(f.x.head<2>());  // reference: the frame's first estimate
+  for (const GraphLandmark& lm : f.landmarks) {
+    if (!detail::inLineSet(lm, config_)) continue;
+    const Eigen::Vector2d unit = lm.normal.normalized();
+    lines.add(lm.detection, lm.landmark, unit, lineSigma(unit, lm.covariance));
+  }
+  f.lines.valid = lines.size() > 0;
+  if (f.lines.valid) {
+    f.lines.s = lines.factor();
+    f.lines.origin = lines.origin();
+  }
   // Keep θ continuous with the previous estimate so that differences never wrap.
   if (frames_.size() > 1) f.x.z() = previous_yaw + normalizeAngle(f.x.z() - previous_yaw);
   while (frames_.size() > n) marginalizeOldest();  // bounded: one pass per excess frame
@@ -67,7 +79,8 @@ void WindowGraph::marginalizeOldest() {
   detail::NormalEquations ne(2, scratch_h_, &scratch_b_);
   ne.addPosePrior(0, prior_mean_, prior_info_, f1.x);
   ne.addPosePrior(0, toVector(f1.odometry), detail::absolutePriorInfo(config_), f1.x);
-  detail::addLandmarks(ne, 0, f1.landmarks, config_, f1.x);
+  if (f1.lines.valid) detail::addLineSet(ne, 0, f1.lines.s, f1.lines.origin, f1.x);
+  detail::addLandmarks(ne, 0, f1.landmarks, config_, f1.x, nullptr, f1.lines.valid);
   detail::addOdometry(ne, 0, detail::odometryFactor(f1.odometry, f2.odometry, config_), f1.x, f2.x);
   if (const auto nh = detail::nonholonomicFactor(f1.stamp, f2.stamp, config_))
     detail::addNonholonomic(ne, 0, *nh, f1.x, f2.x);
@@ -197,6 +210,7 @@ void WindowGraph::applyCorrection(const Pose2& correction) {
     const Pose2 moved = correction.compose(fromVector(f.x));
     f.x = Eigen::Vector3d(moved.x, moved.y, f.x.z() + correction.yaw);
     f.landmarks.clear();
+    f.lines.valid = false;
     f.blocks.lines.reset();  // the blocks of the landmarks go with them
     f.blocks.ends.reset();
     f.blocks.single.clear();

@@ -61,7 +61,9 @@ void WindowGraph::accumulateWindow(detail::NormalEquations& ne, const Spread* sp
     const Frame& f = frames_[static_cast<std::size_t>(k)];
     ne.addPosePrior(k, toVector(f.odometry), abs_info, f.x);
     ne.mirror(nullptr);
-    detail::addLandmarks(ne, k, f.landmarks, config_, f.x, landmarks_spread ? &*landmarks_spread : nullptr);
+    if (f.lines.valid) detail::addLineSet(m != nullptr ? spread->lines : ne, k, f.lines.s, f.lines.origin, f.x);
+    detail::addLandmarks(ne, k, f.landmarks, config_, f.x, landmarks_spread ? &*landmarks_spread : nullptr,
+                         f.lines.valid);
     ne.mirror(m);
     if (k + 1 >= n) continue;
     const Frame& g = frames_[static_cast<std::size_t>(k + 1)];

@@ -27,9 +27,6 @@ ceres::CostFunction* landmarkCost(const GraphLandmark& lm, bool point_to_line) {
 
 // The point-to-line landmarks of a frame go into its LineSet when no robust loss applies to
 // them, its marking ends into its EndSetResidual (compress_line_landmarks).
-bool inLineSet(const GraphLandmark& lm, const WindowGraphConfig& c) {
-  return c.compress_line_landmarks && c.point_to_line && c.robust_loss == RobustLoss::None && !lm.point_to_point;
-}
 bool inEndSet(const GraphLandmark& lm, const WindowGraphConfig& c) {
   return c.compress_line_landmarks && lm.point_to_point;
 }
@@ -53,7 +50,7 @@ void WindowGraph::buildBlocks(std::size_t k) {
   for (const GraphLandmark& lm : f.landmarks) {
     if (inEndSet(lm, config_)) {
       ends->add(lm.detection, lm.landmark, lm.covariance);
-    } else if (inLineSet(lm, config_)) {
+    } else if (detail::inLineSet(lm, config_)) {
       const Eigen::Vector2d n = lm.normal.normalized();  // as landmarkCost weighs it
       lines.add(lm.detection, lm.landmark, n, lineSigma(n, lm.covariance));
     } else {
@@ -77,7 +74,7 @@ void WindowGraph::addWindowFactors(ceres::Problem& problem) {
     if (f.blocks.ends) problem.AddResidualBlock(f.blocks.ends.get(), nullptr, xk);
     std::size_t single = 0;
     for (GraphLandmark& lm : f.landmarks) {
-      if (inEndSet(lm, config_) || inLineSet(lm, config_)) continue;
+      if (inEndSet(lm, config_) || detail::inLineSet(lm, config_)) continue;
       // The problem does not own the losses (solveOnce): they live in losses_ until it is gone.
       problem.AddResidualBlock(f.blocks.single[single++].get(), losses_.losses.emplace_back(lm, config_).get(), xk);
     }

@@ -1,5 +1,7 @@
 #include "window_normal_equations.hpp"
 
+#include "window_factors.hpp"
+
 #include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
@@ -138,10 +140,25 @@ std::uint64_t featureKey(const GraphLandmark& lm, bool end) {
 
 }  // namespace
 
+void addLineSet(NormalEquations& ne, Eigen::Index block, const Eigen::Matrix<double, 5, 5>& s,
+                const Eigen::Vector2d& origin, const Eigen::Vector3d& x) {
+  const double c = std::cos(x.z()), sn = std::sin(x.z());
+  Eigen::Matrix<double, 5, 1> z;
+  z << x.x() - origin.x(), x.y() - origin.y(), c, sn, 1.0;
+  Eigen::Matrix<double, 5, 3> j;  // S ∂z/∂x: ∂z/∂x = (e₁, e₂, (0, 0, -sin θ, cos θ, 0))
+  j.col(0) = s.col(0);
+  j.col(1) = s.col(1);
+  j.col(2) = c * s.col(3) - sn * s.col(2);
+  ne.add<5, 1>(Eigen::Matrix<double, 5, 1>(s * z), j, {block}, nullptr);
+}
+
 void addLandmarks(NormalEquations& ne, Eigen::Index block, const std::vector<GraphLandmark>& landmarks,
-                  const WindowGraphConfig& config, const Eigen::Vector3d& x, const LandmarkSpread* spread) {
+                  const WindowGraphConfig& config, const Eigen::Vector3d& x, const LandmarkSpread* spread,
+                  bool line_set_added) {
   const double c = std::cos(x.z()), s = std::sin(x.z());
   for (const GraphLandmark& lm : landmarks) {
+    const bool in_set = line_set_added && inLineSet(lm, config);
+    if (in_set && (spread == nullptr || !(lm.map_offset_sigma_m > 0.0))) continue;  // in H already
     LandmarkLoss loss(lm, config);
     Eigen::Matrix<double, 2, 3> de;
     const Eigen::Vector2d e = landmarkError(lm.detection, lm.landmark, x.data(), c, s, &de);  // Eq. 1
@@ -154,16 +171,18 @@ void addLandmarks(NormalEquations& ne, Eigen::Index block, const std::vector<Gra
       const Eigen::Matrix<double, 1, 1> r(inv_sigma * n.dot(e));
       const Eigen::Matrix<double, 1, 3> j = inv_sigma * n.transpose() * de;
       double w = 1.0;
-      if (spread == nullptr) {
-        ne.add<1, 1>(r, j, {block}, loss.get());
-        continue;
-      }
-      if (loss.get() == nullptr) {  // J̃ᵀJ̃ in H and f J̃ᵀJ̃ in M: once, into `lines`
-        spread->lines.add<1, 1>(r, j, {block}, nullptr);
-      } else {
-        ne.add<1, 1>(r, j, {block}, loss.get());
-        w = lossWeight(loss, r.squaredNorm());
-        spread->m.add<1, 1>(r, Eigen::Matrix<double, 1, 3>(w * spread->root_scale * j), {block}, nullptr);
+      if (!in_set) {  // (in the set: H and M have it, addLineSet; only its map feature below)
+        if (spread == nullptr) {
+          ne.add<1, 1>(r, j, {block}, loss.get());
+          continue;
+        }
+        if (loss.get() == nullptr) {  // J̃ᵀJ̃ in H and f J̃ᵀJ̃ in M: once, into `lines`
+          spread->lines.add<1, 1>(r, j, {block}, nullptr);
+        } else {
+          ne.add<1, 1>(r, j, {block}, loss.get());
+          w = lossWeight(loss, r.squaredNorm());
+          spread->m.add<1, 1>(r, Eigen::Matrix<double, 1, 3>(w * spread->root_scale * j), {block}, nullptr);
+        }
       }
       if (!shifts) continue;
       shift.response.col(0) = -w * inv_sigma * j.transpose();  // the marking moved by δ n: ∂r/∂δ = -1/σ

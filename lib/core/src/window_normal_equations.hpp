@@ -65,10 +65,15 @@ struct LandmarkSpread {
 
 /// Eq. 1 of a frame's landmarks in pose block `block` at x, each whitened by its covariance
 /// Σ_s and with its loss (the solve's H and b); with `spread`, their terms of M too, from
-/// the same evaluation.
+/// the same evaluation. `line_set_added`: the frame's LineSet landmarks (inLineSet) are in
+/// already (addLineSet) and only their map features are added here.
 void addLandmarks(NormalEquations& ne, Eigen::Index block, const std::vector<GraphLandmark>& landmarks,
                   const WindowGraphConfig& config, const Eigen::Vector3d& x,
-                  const LandmarkSpread* spread = nullptr);
+                  const LandmarkSpread* spread = nullptr, bool line_set_added = false);
+/// A frame's LineSet landmarks as one 5-row block r = S z(x) (line_set_residual.hpp): the
+/// same H, b and cost as one row per landmark, whatever their number.
+void addLineSet(NormalEquations& ne, Eigen::Index block, const Eigen::Matrix<double, 5, 5>& s,
+                const Eigen::Vector2d& origin, const Eigen::Vector3d& x);
 /// Eq. 2 between pose blocks i and i + 1.
 void addOdometry(NormalEquations& ne, Eigen::Index i, const OdometryResidual& f,
                  const Eigen::Vector3d& xi, const Eigen::Vector3d& xj);

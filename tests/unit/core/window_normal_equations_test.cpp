@@ -3,6 +3,7 @@
 // gives for one residual block per factor with the same losses (its Jacobian and residuals
 // after its loss correction), for every robust loss the presets use.
 #include "window_normal_equations.hpp"
+#include "window_factors.hpp"
 
 #include <gtest/gtest.h>
 
@@ -12,6 +13,7 @@
 
 #include <vector>
 
+#include "lanegeo/core/line_set_residual.hpp"
 #include "lanegeo/core/random.hpp"
 
 namespace lanegeo::core::detail {
@@ -212,6 +214,56 @@ TEST(MapShift, IsTheSolvesGradientResponseToMovingTheMapFeature) {
       EXPECT_LT((numeric - shifts[i].response.col(axis)).norm(), 1e-4 * (1.0 + numeric.norm()))
           << (lm.point_to_point ? "end" : "line") << " axis " << axis;
     }
+  }
+}
+
+TEST(NormalEquations, ALineSetIsItsLandmarksInOneBlock) {
+  // The frame's point-to-line landmarks as addLineSet's 5-row block give the H, b and cost
+  // of one row each (addLandmarks), away from the set's reference point too; with the set
+  // added, addLandmarks adds only the rest (here: the two ends).
+  Xoshiro256ss rng(13);
+  const Eigen::Vector3d x0(20.0, -4.0, 0.7);
+  std::vector<GraphLandmark> lms = frameLandmarks(rng, x0);
+  WindowGraphConfig c;  // robust_loss None: the lines are the set's
+  LineSet set(x0.head<2>() + Eigen::Vector2d(0.3, -0.2));
+  std::vector<GraphLandmark> lines, ends;
+  for (const GraphLandmark& lm : lms) {
+    ASSERT_EQ(inLineSet(lm, c), !lm.point_to_point);
+    if (lm.point_to_point) {
+      ends.push_back(lm);
+      continue;
+    }
+    lines.push_back(lm);
+    const Eigen::Vector2d n = lm.normal.normalized();
+    set.add(lm.detection, lm.landmark, n, lineSigma(n, lm.covariance));
+  }
+  const Eigen::Matrix<double, 5, 5> s5 = set.factor();
+  for (const Eigen::Vector3d& x : {x0, Eigen::Vector3d(x0 + Eigen::Vector3d(0.8, -0.5, 0.05))}) {
+    Eigen::MatrixXd h_rows, h_set, h_all, h_split;
+    Eigen::VectorXd b_rows, b_set, b_all, b_split;
+    double cost_rows = 0.0, cost_set = 0.0;
+    {
+      NormalEquations ne(1, h_rows, &b_rows, &cost_rows);
+      addLandmarks(ne, 0, lines, c, x);
+    }
+    {
+      NormalEquations ne(1, h_set, &b_set, &cost_set);
+      addLineSet(ne, 0, s5, set.origin(), x);
+    }
+    EXPECT_LT((h_set - h_rows).norm(), 1e-9 * h_rows.norm());
+    EXPECT_LT((b_set - b_rows).norm(), 1e-9 * (1.0 + b_rows.norm()));
+    EXPECT_NEAR(cost_set, cost_rows, 1e-9 * (1.0 + cost_rows));
+    {
+      NormalEquations ne(1, h_all, &b_all);
+      addLandmarks(ne, 0, lms, c, x);
+    }
+    {
+      NormalEquations ne(1, h_split, &b_split);
+      addLineSet(ne, 0, s5, set.origin(), x);
+      addLandmarks(ne, 0, lms, c, x, nullptr, true);
+    }
+    EXPECT_LT((h_split - h_all).norm(), 1e-9 * h_all.norm());
+    EXPECT_LT((b_split - b_all).norm(), 1e-9 * (1.0 + b_all.norm()));
   }
 }
 

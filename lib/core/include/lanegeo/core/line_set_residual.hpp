@@ -37,6 +37,9 @@ class LineSet {
   void add(const Eigen::Vector2d& detection, const Eigen::Vector2d& landmark, const Eigen::Vector2d& unit_normal,
            double sigma_m);
   std::size_t size() const { return count_; }
+  const Eigen::Vector2d& origin() const { return origin_; }
+  /// S with SᵀS = M (5 × 5): r = S z has ‖r‖² = Σ r_k² (see the header).
+  Eigen::Matrix<double, 5, 5> factor() const;
   /// A new residual block of the landmarks added so far (Ceres takes ownership).
   ceres::CostFunction* create() const;
 

@@ -115,8 +115,10 @@ struct WindowGraphConfig {
   double end_cauchy_scale_sigma = 3.0;
   // The point-to-line landmarks of a frame as one 5-row residual block of the same cost,
   // gradient and Gauss-Newton Hessian (LineSet, line_set_residual.hpp) when no robust loss
-  // applies to them, and its marking ends as one 4-row block (EndSetResidual, every
-  // preset); false: one block per landmark (the previous form, kept for the benchmark).
+  // applies to them, and (Ceres) its marking ends as one 4-row block (EndSetResidual,
+  // every preset); false: one block per landmark (the previous form, kept for the
+  // benchmark). The dense solver, the marginalisation and the covariance take the 5-row
+  // block too (addLineSet), built once per frame.
   bool compress_line_landmarks = true;
   // The published covariance is the sandwich H⁻¹ M H⁻¹ of the newest pose: H the solve's
   // information at the solution, M the spread its weights give the noise the landmarks have
@@ -247,12 +249,20 @@ class WindowGraph {
     std::shared_ptr<ceres::CostFunction> absolute, lines, ends, odometry_in, motion_in, sideways_in;
     std::vector<std::shared_ptr<ceres::CostFunction>> single;
   };
+  // The frame's LineSet landmarks (line_set_residual.hpp, detail::inLineSet) as the dense
+  // normal equations take them: r = S z, built once when the frame is added.
+  struct LineFactor {
+    bool valid = false;
+    Eigen::Matrix<double, 5, 5> s = Eigen::Matrix<double, 5, 5>::Zero();
+    Eigen::Vector2d origin = Eigen::Vector2d::Zero();
+  };
   struct Frame {
     double stamp = 0.0;
     Pose2 odometry;
     Eigen::Vector3d x = Eigen::Vector3d::Zero();  // estimate (x, y, θ), θ unwrapped
     std::vector<GraphLandmark> landmarks;
     Blocks blocks;
+    LineFactor lines;
   };
   void buildBlocks(std::size_t k);
   void marginalizeOldest();

@@ -36,7 +36,6 @@ inline std::optional<MotionPriorResidual> motionFactor(double t0, double t1, dou
   return MotionPriorResidual(dt1, dt2, c.motion_prior_sigma_accel_mps2, lateral);
 }
 
-/// The non-holonomic prior between frames stamped t0 < t1, when it applies.
 /// A landmark that goes into its frame's LineSet (line_set_residual.hpp): point-to-line,
 /// without a loss (compress_line_landmarks).
 inline bool inLineSet(const GraphLandmark& lm, const WindowGraphConfig& c) {

@@ -137,7 +137,7 @@ void WindowGraph::updateCovariance() {
     detail::NormalEquations h(n, scratch_h_, nullptr);
     detail::NormalEquations m(n, scratch_m_, nullptr);
     detail::NormalEquations lines(n, scratch_lines_, nullptr);
-    const Spread spread{m, lines, scale, scratch_shifts_};
+    const detail::LandmarkSpread spread{m, lines, std::sqrt(scale), scratch_shifts_};
     accumulateWindow(h, &spread);
   }
   scratch_h_ += scratch_lines_;

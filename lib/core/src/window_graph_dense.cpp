@@ -19,7 +19,6 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
-#include <optional>
 
 #include "lanegeo/core/window_graph.hpp"
 #include "step_clock.hpp"
@@ -46,13 +45,10 @@ double WindowGraph::solveOnce(int* iterations, bool* usable) {
   return config_.solver == WindowSolver::Ceres ? solveCeres(iterations, usable) : solveDense(iterations, usable);
 }
 
-void WindowGraph::accumulateWindow(detail::NormalEquations& ne, const Spread* spread) const {
+void WindowGraph::accumulateWindow(detail::NormalEquations& ne, const detail::LandmarkSpread* spread) const {
   // With a spread, every factor whose noise M counts as the solve models it goes into M as
   // into H (mirrored); the landmarks and the non-holonomic prior add their own terms to M.
   detail::NormalEquations* const m = spread != nullptr ? &spread->m : nullptr;
-  std::optional<detail::LandmarkSpread> landmarks_spread;
-  if (m != nullptr)
-    landmarks_spread.emplace(detail::LandmarkSpread{*m, spread->lines, std::sqrt(spread->reporting_scale), spread->shifts});
   ne.mirror(m);
   const auto n = static_cast<Eigen::Index>(frames_.size());
   ne.addPosePrior(0, prior_mean_, prior_info_, frames_[0].x);
@@ -62,8 +58,7 @@ void WindowGraph::accumulateWindow(detail::NormalEquations& ne, const Spread* sp
     ne.addPosePrior(k, toVector(f.odometry), abs_info, f.x);
     ne.mirror(nullptr);
     if (f.lines.valid) detail::addLineSet(m != nullptr ? spread->lines : ne, k, f.lines.s, f.lines.origin, f.x);
-    detail::addLandmarks(ne, k, f.landmarks, config_, f.x, landmarks_spread ? &*landmarks_spread : nullptr,
-                         f.lines.valid);
+    detail::addLandmarks(ne, k, f.landmarks, config_, f.x, spread, f.lines.valid);
     ne.mirror(m);
     if (k + 1 >= n) continue;
     const Frame& g = frames_[static_cast<std::size_t>(k + 1)];

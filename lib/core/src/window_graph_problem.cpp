@@ -25,8 +25,8 @@ ceres::CostFunction* landmarkCost(const GraphLandmark& lm, bool point_to_line) {
   return new PointToPointResidual(lm.detection, lm.landmark, lm.covariance);
 }
 
-// The point-to-line landmarks of a frame go into its LineSet when no robust loss applies to
-// them, its marking ends into its EndSetResidual (compress_line_landmarks).
+// The marking ends of a frame go into its EndSetResidual (compress_line_landmarks); its
+// point-to-line landmarks without a loss into its LineSet (detail::inLineSet, addFrame).
 bool inEndSet(const GraphLandmark& lm, const WindowGraphConfig& c) {
   return c.compress_line_landmarks && lm.point_to_point;
 }
@@ -45,19 +45,15 @@ void WindowGraph::buildBlocks(std::size_t k) {
   if (k >= 2)
     if (const auto m = detail::motionFactor(frames_[k - 2].stamp, frames_[k - 1].stamp, f.stamp, config_))
       b.motion_in.reset(MotionPriorResidual::wrap(*m));
-  LineSet lines(f.x.head<2>());  // reference: the frame's estimate as the blocks are built
   auto ends = std::make_shared<EndSetResidual>(config_.end_cauchy_scale_sigma);
   for (const GraphLandmark& lm : f.landmarks) {
     if (inEndSet(lm, config_)) {
       ends->add(lm.detection, lm.landmark, lm.covariance);
-    } else if (detail::inLineSet(lm, config_)) {
-      const Eigen::Vector2d n = lm.normal.normalized();  // as landmarkCost weighs it
-      lines.add(lm.detection, lm.landmark, n, lineSigma(n, lm.covariance));
-    } else {
+    } else if (!detail::inLineSet(lm, config_)) {  // the set's: in f.lines (addFrame)
       b.single.emplace_back(landmarkCost(lm, config_.point_to_line));
     }
   }
-  if (lines.size() > 0) b.lines.reset(lines.create());
+  if (f.lines.valid) b.lines = std::make_shared<LineSetResidual>(f.lines.s, f.lines.origin);
   if (ends->size() > 0) b.ends = std::move(ends);
   b.built = true;
 }

@@ -164,7 +164,7 @@ void addLandmarks(NormalEquations& ne, Eigen::Index block, const std::vector<Gra
     const Eigen::Vector2d e = landmarkError(lm.detection, lm.landmark, x.data(), c, s, &de);  // Eq. 1
     const bool end = !config.point_to_line || lm.point_to_point;
     const bool shifts = spread != nullptr && lm.map_offset_sigma_m > 0.0;
-    detail::MapShift shift;
+    Eigen::Matrix<double, 3, 2> response;  // set below where `shifts`
     if (!end) {  // PointToLineResidual: r = nᵀe / σ
       const Eigen::Vector2d n = lm.normal.normalized();
       const double inv_sigma = 1.0 / lineSigma(n, lm.covariance);
@@ -185,7 +185,7 @@ void addLandmarks(NormalEquations& ne, Eigen::Index block, const std::vector<Gra
         }
       }
       if (!shifts) continue;
-      shift.response.col(0) = -w * inv_sigma * j.transpose();  // the marking moved by δ n: ∂r/∂δ = -1/σ
+      response << -w * inv_sigma * j.transpose(), Eigen::Vector3d::Zero();  // the marking moved by δ n: ∂r/∂δ = -1/σ
     } else {  // PointToPointResidual: r = L e with LᵀL = Σ_s⁻¹
       const Eigen::Matrix2d l = sqrtInformation(lm.covariance);
       const Eigen::Vector2d r = l * e;
@@ -195,12 +195,9 @@ void addLandmarks(NormalEquations& ne, Eigen::Index block, const std::vector<Gra
       const double w = lossWeight(loss, r.squaredNorm());
       spread->m.add<2, 1>(r, Eigen::Matrix<double, 2, 3>(w * spread->root_scale * j), {block}, nullptr);
       if (!shifts) continue;
-      shift.response.noalias() = -w * j.transpose() * l;  // the end moved by δ: ∂r/∂δ = -L
+      response.noalias() = -w * j.transpose() * l;  // the end moved by δ: ∂r/∂δ = -L
     }
-    shift.key = featureKey(lm, end);
-    shift.block = block;
-    shift.sigma_m = lm.map_offset_sigma_m;
-    spread->shifts.push_back(shift);
+    spread->shifts.push_back(MapShift{featureKey(lm, end), block, lm.map_offset_sigma_m, response});
   }
 }
 

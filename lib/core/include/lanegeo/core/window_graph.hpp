@@ -41,6 +41,7 @@ namespace lanegeo::core {
 
 namespace detail {
 class NormalEquations;
+struct LandmarkSpread;
 /// A landmark's map feature (GraphLandmark::map_offset_sigma_m) as the published covariance
 /// needs it: `response` is the solve's gradient response to a shift δ of the feature,
 /// w · J̃ᵀ ∂r̃/∂δ (3 × 2; a line's offset along its normal, the second column zero; an
@@ -269,18 +270,11 @@ class WindowGraph {
   double solveOnce(int* iterations, bool* usable);
   double solveCeres(int* iterations, bool* usable);
   double solveDense(int* iterations, bool* usable);
-  /// The published covariance's spread (updateCovariance): M, the landmarks' residual scale
-  /// and their map features.
-  struct Spread {
-    detail::NormalEquations& m;
-    detail::NormalEquations& lines;  // the line landmarks without a loss (LandmarkSpread)
-    double reporting_scale = 1.0;
-    std::vector<detail::MapShift>& shifts;
-  };
   /// Every factor of the window at the current estimates into `ne`: the gauge prior, each
   /// frame's absolute prior and landmarks, the odometry, non-holonomic and motion priors
-  /// between frames; with `spread`, also their terms of M (window_normal_equations.hpp).
-  void accumulateWindow(detail::NormalEquations& ne, const Spread* spread = nullptr) const;
+  /// between frames; with `spread` (the published covariance's, updateCovariance), also
+  /// their terms of M (window_normal_equations.hpp, LandmarkSpread).
+  void accumulateWindow(detail::NormalEquations& ne, const detail::LandmarkSpread* spread = nullptr) const;
   void solveGnc(GraphSolveSummary& summary);
   void solveSelected(GraphSolveSummary& summary);
   void addWindowFactors(ceres::Problem& problem);
